@@ -1,0 +1,6 @@
+# Hardware-in-the-loop: the vcan bench (native or user-mode-linux), emulated legs, HIL tests.
+foreach(sub bench drives tests)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

@@ -1,0 +1,9 @@
+# The `wavecue` executable: main.cpp plus one cmd_*.cpp per subsystem.
+file(GLOB WAVECUE_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(wavecue main.cpp ${WAVECUE_CMD_SOURCES})
+target_link_libraries(wavecue PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json wavecue_warnings)
+foreach(lib core config physics cueing kinematics safety can shm rt drives)
+  if(TARGET wavecue_${lib})
+    target_link_libraries(wavecue PRIVATE wavecue_${lib})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+wavecue_library(config SOURCES node.cpp DEPS wavecue::core yaml-cpp)

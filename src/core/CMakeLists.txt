@@ -1,0 +1,1 @@
+wavecue_library(core SOURCES piecewise_linear.cpp)

@@ -1,0 +1,1 @@
+wavecue_test(config_test SOURCES node_test.cpp DEPS wavecue::config)

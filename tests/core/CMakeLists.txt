@@ -1,0 +1,2 @@
+wavecue_test(core_test SOURCES piecewise_linear_test.cpp
+  DEPS wavecue::core wavecue_alloc_counter)
