@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   wavecue::app::add_config_commands(app);
   wavecue::app::add_physics_commands(app);
   wavecue::app::add_motion_commands(app);
+  wavecue::app::add_cueing_commands(app);
   wavecue::app::add_safety_commands(app);
   wavecue::app::add_can_commands(app);
   wavecue::app::add_rt_commands(app);
