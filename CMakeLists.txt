@@ -61,6 +61,22 @@ function(wavecue_test name)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
+# Helper: a HIL test executable. It needs a kernel with vcan, so ctest runs it as ONE test
+# through hil/bench/run-in-bench.sh, which gives it vcan0/vcan1 natively or inside
+# user-mode-linux and returns its exit status and output. Label `hil`.
+function(wavecue_hil_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;ARGS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main wavecue_warnings)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${PROJECT_SOURCE_DIR}/hil/bench/run-in-bench.sh $<TARGET_FILE:${name}> ${ARG_ARGS})
+  set_tests_properties(${name} PROPERTIES LABELS hil TIMEOUT ${ARG_TIMEOUT}
+    RESOURCE_LOCK vcan_bench WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
 add_subdirectory(tests/support)
 add_subdirectory(src)      # subsystem libraries
 add_subdirectory(rt)       # the real-time controller
