@@ -1,0 +1,101 @@
+#pragma once
+// Parameters of the motion cueing: the classical washout (washout.hpp), the vestibular model
+// used to evaluate it (vestibular.hpp) and the thresholds of the evaluation (evaluate.hpp).
+// Loaded once from config/cueing/*.yaml (keys carry their units; docs/cueing.md lists them),
+// read-only afterwards. All angles here are radians, all rates rad/s (the YAML says *_deg and
+// is converted by the loader).
+
+#include <array>
+#include <string>
+
+#include "wavecue/config/node.hpp"
+
+namespace wavecue::cueing {
+
+/// Scale and soft limit of one input axis:  y = L * tanh(k * u / L).
+/// Slope k at u = 0 (linear scaling for small cues), |y| < L always, smooth (C-infinity) so the
+/// limiter never injects a step or a kink into the filters downstream.
+struct ScaleLimit {
+  double gain = 1.0;   // k, dimensionless
+  double limit = 1.0;  // L, unit of the axis (m/s^2 or rad/s), > 0
+};
+
+/// One translational axis (x surge, y sway, z heave of the platform, in F).
+struct TranslationalAxis {
+  double hp_wn_rad_s = 2.5;      // omega_n of the 2nd-order high-pass
+  double hp_zeta = 1.0;          // zeta of the 2nd-order high-pass
+  double return_wb_rad_s = 0.0;  // omega_b of the 1st-order return-to-zero stage; 0 = off
+};
+
+/// One rotational axis (roll, pitch, yaw Euler rates).
+struct RotationalAxis {
+  double hp_wn_rad_s = 1.0;  // omega_n of the 2nd-order high-pass on the Euler rate
+  double hp_zeta = 1.0;
+};
+
+/// Tilt coordination (low-frequency surge/sway specific force rendered as a tilt of gravity).
+struct TiltConfig {
+  double lp_wn_rad_s = 3.0;       // omega_n of the 2nd-order low-pass on f_x, f_y
+  double lp_zeta = 1.0;
+  double max_rad = 0.26;          // |tilt| <= this (asin argument clamped to sin(max))
+  double rate_max_rad_s = 0.0524;  // |d tilt / dt| <= this (default 3 deg/s, docs/cueing.md)
+  double accel_max_rad_s2 = 0.35;  // |d^2 tilt / dt^2| <= this (no step in tilt rate)
+};
+
+/// Platform limits the output is checked against (Table 1). The washout does not clip to
+/// them (the safety layer shapes the command); it flags a step whose pose is beyond them.
+struct PoseLimits {
+  double translation_m = 0.085;                     // |x|, |y|, |z|
+  double roll_rad = 0.4363323129985824;             // 25 deg
+  double pitch_rad = 0.4363323129985824;            // 25 deg
+  double yaw_rad = 0.5235987755982988;              // 30 deg
+};
+
+struct WashoutConfig {
+  double sample_period_s = 0.001;  // fixed step T of step(); 1 kHz
+  // Per-channel scaling and soft limit of the INPUTS, per axis x, y, z of H.
+  // Specific force: applied to the deviation from rest, f - (0, 0, -g), m/s^2.
+  std::array<ScaleLimit, 3> specific_force{};
+  // Angular velocity w_WH_H (p, q, r), rad/s.
+  std::array<ScaleLimit, 3> angular_rate{};
+  std::array<TranslationalAxis, 3> translational{};
+  std::array<RotationalAxis, 3> rotational{};
+  TiltConfig tilt{};
+  PoseLimits limits{};
+};
+
+/// Vestibular model (Telban & Cardullo form; parameters BRIEF.md). Used for evaluation only.
+struct VestibularConfig {
+  // Semicircular canals, per axis roll, pitch, yaw:
+  //   w_hat / w = tau_L tau_a s^2 / ((tau_L s + 1)(tau_s s + 1)(tau_a s + 1))
+  std::array<double, 3> canal_tau_l_s{6.1, 5.3, 10.2};
+  double canal_tau_s_s = 0.1;
+  double canal_tau_a_s = 30.0;
+  // Otoliths, every axis:  f_hat / f = K (tau_a s + 1) / ((tau_L s + 1)(tau_s s + 1))
+  double otolith_gain = 0.4;
+  double otolith_tau_a_s = 13.2;
+  double otolith_tau_l_s = 5.33;
+  double otolith_tau_s_s = 0.66;
+};
+
+/// Thresholds of the evaluation: a false cue is a perceived platform cue of the opposite sign
+/// to the perceived boat cue, larger in magnitude than the threshold (evaluate.hpp).
+struct EvaluationConfig {
+  std::array<double, 3> specific_force_threshold_m_s2{0.17, 0.17, 0.28};
+  std::array<double, 3> angular_rate_threshold_rad_s{0.0524, 0.0628, 0.0454};  // 3, 3.6, 2.6 deg/s
+};
+
+struct CueingConfig {
+  WashoutConfig washout{};
+  VestibularConfig vestibular{};
+  EvaluationConfig evaluation{};
+};
+
+/// Read and validate a cueing YAML file (config/cueing/default.yaml is the shipped tuning).
+/// Throws config::ConfigError naming file, line, key and allowed range on any bad value, and
+/// on unknown keys.
+CueingConfig load_cueing_file(const std::string& path);
+/// Same, from a root node already loaded (for tests and for files that embed a `cueing:` map).
+CueingConfig parse_cueing(const config::Node& root);
+
+}  // namespace wavecue::cueing
