@@ -1,0 +1,189 @@
+#pragma once
+// The boat model of Casas et al. (GRAPP 2012, section 2) — public API.
+//
+// One rigid body made of N equal cubes (hull: wavecue_hull) floating on an analytic sea
+// (wavecue_sea), driven by an outboard engine and propeller, integrated at a fixed step
+// (normally 1 ms) by an allocation-free 6-DoF integrator (integrator.hpp). The forces per cube
+// (weight, buoyancy, air drag with wind and wind shadow, water drag with swell, planing lift,
+// propeller) are defined in forces.hpp; the engine and propeller in engine.hpp. Maths, units
+// and calibration: docs/physics.md.
+//
+// Frames (core/conventions.hpp): W world NED, B boat body FRD with its origin at the hull's
+// reference point (centre of the transom at the keel line), H the driver's head fixed in B.
+//
+// Real-time contract: BoatModel::step() and every setter marked noexcept allocate nothing,
+// take no lock and throw nothing. Construction and load_boat_file() allocate and may throw
+// (config::ConfigError naming the file and key).
+//
+// Typical use (1 kHz):
+//   auto cfg = physics::load_boat_file("config/boat/brio620.yaml");
+//   auto sea = ...;                                  // from wavecue_sea
+//   physics::BoatModel boat(std::move(cfg), sea);
+//   for (;;) {
+//     auto r = boat.step(helm, kNsPerMs);
+//     if (!r.ok()) { /* state NOT advanced; report r.status, hold the last cue */ }
+//     publish(boat.state().cue);
+//   }
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "wavecue/core/conventions.hpp"
+#include "wavecue/core/types.hpp"
+#include "wavecue/physics/engine.hpp"
+#include "wavecue/physics/forces.hpp"
+
+namespace wavecue::physics {
+
+class Sea;  // wavecue_sea: surface height and velocity at (x, y, t) (sea.hpp)
+
+/// What the helmsman commands. Out-of-range values are clamped; NaN is refused by step().
+struct Helm {
+  double throttle = 0.0;    // [-1, 1]: > 0 forward gear, < 0 reverse gear, |T| = throttle
+  double rudder_rad = 0.0;  // outboard steering angle; > 0 turns the boat to starboard
+};
+
+/// Everything the model outputs each step. Velocities of B are of B's origin (the hull
+/// reference point), not of the centre of mass.
+struct BoatState {
+  time_ns t = 0;                                         // sim time of this state
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();        // position of B's origin in W, m
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  // attitude, unit quaternion
+  Eigen::Vector3d v_WB_W = Eigen::Vector3d::Zero();      // velocity of B's origin, in W, m/s
+  Eigen::Vector3d v_WB_B = Eigen::Vector3d::Zero();      // same, in B
+  Eigen::Vector3d w_WB_B = Eigen::Vector3d::Zero();      // angular velocity, in B, rad/s
+  Eigen::Vector3d a_WB_W = Eigen::Vector3d::Zero();      // acceleration of B's origin, in W
+  Eigen::Vector3d a_WB_B = Eigen::Vector3d::Zero();      // same, in B, m/s^2
+  Eigen::Vector3d alpha_WB_B = Eigen::Vector3d::Zero();  // angular acceleration, in B
+  double engine_rad_s = 0.0;                             // crankshaft speed
+  double engine_rpm = 0.0;
+  Helm helm{};                                           // the helm used for this step
+  MotionCue cue{};                                       // specific force etc. at the head H
+  ForceBreakdown forces{};                               // per kind, in B, moments about CoM
+
+  // Convenience (derived from q_WB; ZYX Euler as conventions.hpp).
+  double roll_rad() const noexcept;
+  double pitch_rad() const noexcept;
+  double yaw_rad() const noexcept;
+  double speed_m_s() const noexcept { return v_WB_W.head<2>().norm(); }  // over ground
+};
+
+/// Why a step was refused. The state is advanced only for kOk.
+enum class StepStatus : std::uint8_t {
+  kOk = 0,
+  kBadInput,         // NaN/inf helm or dt <= 0 or dt > max_step: nothing done
+  kNonFinite,        // a NaN/inf appeared in forces or the new state: state kept
+  kBlowUp,           // finite but beyond the sanity bounds (speed, rate, depth): state kept
+};
+const char* to_string(StepStatus s) noexcept;
+
+struct StepResult {
+  StepStatus status = StepStatus::kOk;
+  bool ok() const noexcept { return status == StepStatus::kOk; }
+};
+
+/// An obstacle of the scene that casts wind shadow (another vessel, a pier): an oriented box.
+struct Obstacle {
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();              // box centre in W
+  Eigen::Quaterniond q_WO = Eigen::Quaterniond::Identity();    // box attitude
+  Eigen::Vector3d half_extent_m = Eigen::Vector3d::Constant(1.0);
+};
+inline constexpr std::size_t kMaxObstacles = 16;
+
+/// Initial condition for reset(). Orientation as ZYX Euler; speeds in B.
+struct InitialState {
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;
+  Eigen::Vector3d v_WB_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_WB_B = Eigen::Vector3d::Zero();
+  double engine_rpm = 0.0;  // 0 = the engine's idle speed
+};
+
+/// The whole boat, validated at load. Model data only (read-only once built).
+struct BoatConfig {
+  std::string file;                 // where it came from (messages)
+  CubeSet cubes;                    // the hull of cubes in B (from wavecue_hull), SoA
+  std::vector<PointMass> point_masses;  // engine, crew, payload (in B)
+  EngineParams engine;              // engine, steering, propeller (engine.hpp)
+  ForceParams forces;               // drag coefficients, densities, lift (forces.hpp)
+  Eigen::Vector3d p_BH = Eigen::Vector3d(4.0, 0.0, -1.2);  // driver's head in B, m
+  Eigen::Vector3d wind_W_m_s = Eigen::Vector3d::Zero();    // wind (velocity of the air), W
+  Eigen::Vector3d swell_W_m_s = Eigen::Vector3d::Zero();   // current of the water, W
+  InitialState initial;             // state reset() goes to by default
+  double max_step_s = 0.005;        // step() refuses larger dt
+  // Sanity bounds: a state beyond them is a blow-up (kBlowUp).
+  double max_speed_m_s = 60.0;
+  double max_rate_rad_s = 20.0;
+  double max_depth_m = 20.0;        // of B's origin below the calm surface
+};
+
+/// Loads config/boat/*.yaml (its `hull:` mapping is read by wavecue_hull). Every value typed,
+/// ranged and refused with file and key; unknown keys refused. Throws config::ConfigError.
+BoatConfig load_boat_file(const std::string& path);
+/// Same from YAML text (tests). `name` stands for the file in messages.
+BoatConfig load_boat_string(const std::string& yaml, const std::string& name);
+
+class BoatModel {
+ public:
+  /// Builds the per-step buffers (the only allocations). `sea` must outlive the model.
+  BoatModel(BoatConfig config, const Sea& sea);
+  ~BoatModel();
+  BoatModel(const BoatModel&) = delete;
+  BoatModel& operator=(const BoatModel&) = delete;
+
+  /// Advances by dt (normally 1 ms) with the given helm. On any failure the state is left as
+  /// it was and the status says why; the cue is never fed a NaN.
+  StepResult step(const Helm& helm, time_ns dt) noexcept;
+
+  const BoatState& state() const noexcept { return state_; }
+  const BoatConfig& config() const noexcept { return cfg_; }
+
+  /// Back to `s` (default: the config's initial state) at time t. No allocation.
+  void reset(const InitialState& s, time_ns t = 0) noexcept;
+  void reset() noexcept { reset(cfg_.initial, 0); }
+
+  void set_wind(const Eigen::Vector3d& wind_W_m_s) noexcept;    // NaN ignored
+  void set_swell(const Eigen::Vector3d& swell_W_m_s) noexcept;  // NaN ignored
+  /// Marks a cube deflated (no buoyancy: a punctured tube). Out-of-range index ignored.
+  void set_deflated(std::size_t cube, bool deflated) noexcept;
+  /// Other vessels casting wind shadow (at most kMaxObstacles; extra ones ignored).
+  void set_obstacles(const Obstacle* obstacles, std::size_t count) noexcept;
+
+  /// Counters since construction.
+  std::uint64_t steps() const noexcept { return steps_; }
+  std::uint64_t refused_steps() const noexcept { return refused_; }
+
+  /// Total mass, CoM and inertia about the CoM in B (from cubes and point masses).
+  double mass_kg() const noexcept;
+  Eigen::Vector3d p_BCm() const noexcept;
+  Eigen::Matrix3d inertia_Cm_B() const noexcept;
+
+  /// The force function the integrator uses (also called by the Simbody reference test):
+  /// forces and moment about the CoM for rigid state `x` at time t with helm `h`.
+  /// Writes the per-kind breakdown and the engine acceleration into `out`. noexcept, no alloc.
+  void evaluate(const RigidState& x, const Helm& h, time_ns t, ForceResult& out) noexcept;
+
+  /// The rigid state the integrator carries (CoM-based).
+  const RigidState& rigid_state() const noexcept { return x_; }
+
+ private:
+  void publish_state(const ForceResult& f, const Helm& h) noexcept;
+
+  BoatConfig cfg_;
+  const Sea* sea_;
+  std::unique_ptr<ForceWorkspace> ws_;  // SoA scratch, sized at construction
+  RigidState x_{};
+  BoatState state_{};
+  std::array<Obstacle, kMaxObstacles> obstacles_{};
+  std::size_t n_obstacles_ = 0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t refused_ = 0;
+};
+
+}  // namespace wavecue::physics

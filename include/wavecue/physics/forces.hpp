@@ -1,0 +1,109 @@
+#pragma once
+// Per-cube forces of the paper (Casas et al. 2012, eqs. 1-6, 15) on a hull of N equal cubes.
+//
+// Cube i: centre c_i (B, relative to the CoM), edge a, mass m_i, exposed-face mask (faces
+// hidden by a neighbour were removed at load time by wavecue_hull). Face f has outward normal
+// n_f in {+-x, +-y, +-z} of B. All cubes share R_WB, so the submerged part of every cube
+// depends only on the depth h_i of its centre below the local water surface and on the water's
+// "down" direction in B, n_B = R_WB^T e_z:
+//   h_i = z_W(c_i) + eta(x_i, y_i, t)                (NED: the surface is at z = -eta)
+//   V(h), first moment S(h) = V * (centroid offset), submerged face areas A_f(h)
+// are tabulated once per step over h in [-h_max, h_max], h_max = a/2 (|n_x|+|n_y|+|n_z|),
+// from exact plane-cube clipping (the water surface is taken locally flat and horizontal at
+// the height eta over one cube), then read per cube by linear interpolation.
+//
+//   weight        F = m_i g                         (1)   (sum: m g at the CoM, no moment)
+//   buoyancy      F = -rho_w g V_i e_z at c_i + S_i/V_i       (2)
+//   air drag      u = wind - v_i  (wind = 0 on faces shadowed by an obstacle)   (3)
+//                 F_f = 1/2 rho_a C_a,k A_f^air (u . n_f)^2 (-n_f)  if u . n_f < 0   (4)
+//   water drag    u = swell + v_sea - v_i                                         (5)
+//                 F_f = 1/2 rho_w C_w,k A_f^sub (u . n_f)^2 (-n_f)  if u . n_f < 0  (6)
+//   planing lift  (addition, see docs) on submerged bottom faces (n_f = +z_B):
+//                 F = 1/2 rho_w C_L A_f^sub |u_t| (-u_z)_+ (-z_B),  u_t = (u_x, u_y)
+//   propeller     engine.hpp (14), at the helix cube, times its submerged fraction.
+// A_f^air = exposed(f) (a^2 - A_f^sub). k = axis of f. The drag of eqs. 4 and 6 is taken on
+// the face-normal component of the apparent velocity: a face is a flat plate that resists
+// flow through it; for a cube moving along an axis this is exactly the paper's
+// 1/2 rho C A v|v|, and it makes an inclined bottom produce the pressure (lift) it should.
+// Face forces act along n_f, so applying them at the face centre or the cube centre gives the
+// same moment; v_i is the velocity of the cube centre.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace wavecue::physics {
+
+/// Face order used everywhere: +x, -x, +y, -y, +z, -z (B axes).
+enum Face : std::uint8_t { kFacePX = 0, kFaceNX, kFacePY, kFaceNY, kFacePZ, kFaceNZ };
+inline constexpr int kFaces = 6;
+
+/// The hull as the model uses it: structure of arrays in B (origin = hull reference point).
+struct CubeSet {
+  double edge_m = 0.1;
+  std::vector<double> x_m, y_m, z_m;    // cube centres in B
+  std::vector<double> mass_kg;          // per cube (density * a^3)
+  std::vector<std::uint8_t> faces;      // bit f set = face f exposed (not hidden by a neighbour)
+  std::vector<std::uint8_t> inflatable; // 1 = tube (can be deflated)
+  std::size_t helix = 0;                // index of the helix (propeller) cube
+  std::size_t size() const noexcept { return x_m.size(); }
+};
+
+struct PointMass {
+  std::string name;
+  double mass_kg = 0.0;
+  Eigen::Vector3d p_B = Eigen::Vector3d::Zero();
+};
+
+struct ForceParams {
+  double water_density_kg_m3 = 1025.0;
+  double air_density_kg_m3 = 1.225;
+  double gravity_m_s2 = 9.80665;
+  std::array<double, 3> air_drag{8.0, 1.0, 6.0};    // C per face axis x, y, z (Table 2)
+  std::array<double, 3> water_drag{0.5, 7.0, 1.0};  // C per face axis x, y, z (Table 2)
+  double planing_lift = 0.0;        // C_L of the planing-lift addition (0 = paper only)
+  int table_intervals = 16;         // per-step V(h), S(h), A_f(h) table resolution
+  double shadow_range_m = 50.0;     // rays for wind shadow reach this far
+};
+
+/// A force (in B) and its moment about the CoM (in B).
+struct Wrench {
+  Eigen::Vector3d F_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d M_B = Eigen::Vector3d::Zero();
+  void clear() noexcept { F_B.setZero(); M_B.setZero(); }
+};
+
+/// Per-kind breakdown for plots and tests.
+struct ForceBreakdown {
+  Wrench weight, buoyancy, air, water, lift, propeller;
+  Wrench total;
+  double submerged_volume_m3 = 0.0;
+  double helix_submerged = 0.0;     // fraction of the helix cube under water
+  int shadowed_faces = 0;           // faces with wind zeroed by an obstacle
+};
+
+/// What the integrator carries: CoM-based rigid state plus the engine speed.
+struct RigidState {
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();             // CoM in W
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();   // attitude
+  Eigen::Vector3d v_WC_W = Eigen::Vector3d::Zero();           // CoM velocity in W
+  Eigen::Vector3d w_WB_B = Eigen::Vector3d::Zero();           // angular velocity in B
+  double engine_rad_s = 0.0;
+};
+
+/// Output of one force evaluation.
+struct ForceResult {
+  ForceBreakdown breakdown;
+  Eigen::Vector3d F_W = Eigen::Vector3d::Zero();   // total force (incl. weight) in W
+  Eigen::Vector3d M_B = Eigen::Vector3d::Zero();   // total moment about the CoM in B
+  double engine_accel_rad_s2 = 0.0;
+};
+
+class ForceWorkspace;  // SoA scratch of the force loop (src/physics/model)
+
+}  // namespace wavecue::physics
