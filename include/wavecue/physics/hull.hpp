@@ -1,0 +1,211 @@
+#pragma once
+// The hull of cubes (paper, section 2): one rigid body represented by N equal cubes of edge h,
+// each with its own mass (density of its region x h^3), built ONCE at load time by voxelising a
+// parametric RIB or a user's closed triangle mesh (STL). Everything here is load-time code
+// except the const accessors and the inflation setters, which are noexcept and allocation-free.
+//
+// BODY FRAME B (FRD: x forward, y starboard, z down). Origin: centre of the transom at the keel
+//   line (conventions.hpp): x = 0 at the transom plane, y = 0 on the centreline, z = 0 at the
+//   keel's lowest point; the hull extends to +x (bow) and -z (up). Tubes may overhang aft of the
+//   transom (x < 0). Cube centres lie on the lattice x = (i+1/2)h, y = (j+1/2)h, z = (k+1/2)h
+//   (integers i, j, k), so a shape symmetric about y = 0 gives a mirror-symmetric set of cubes.
+//   A cube is part of the hull when its CENTRE is inside the shape.
+//
+// FACES: index f = 0..5 is +x, -x, +y, -y, +z, -z (outward normal in B, kFaceNormal_B). A face
+//   is EXPOSED when no cube of the hull shares it (the neighbour at centre + h*normal is absent);
+//   interior faces are removed once at load time (bit f of exposed_faces()[i]). Face area h^2.
+//
+// MASS: cube mass = region density x h^3. Point masses (engine, crew, payload) add mass and
+//   inertia but no volume. Totals: mass, centre of mass p_BCm, inertia about the CoM in B,
+//   including each cube's own inertia m h^2/6 (about every axis through its centre).
+//
+// DEFLATION (run time): inflation()[i] in [0, 1] scales cube i's BUOYANCY (1 = intact, 0 =
+//   deflated: a punctured tube's cube holds water instead of air). Mass, inertia, faces and
+//   drag are unchanged (the fabric is still there; the water in it moves with the boat).
+//   The boat model computes buoyancy_i = rho g V_sub,i * inflation[i].
+//
+// HELIX CUBE: the cube nearest (Euclidean) to the configured propeller point p_B_helix (ties:
+//   the lowest index); the propelling force may be applied at that cube's centre or at the
+//   point itself — both are published.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace wavecue::config {
+class Node;
+}
+
+namespace wavecue::physics {
+
+enum class Face : std::uint8_t { PosX = 0, NegX = 1, PosY = 2, NegY = 3, PosZ = 4, NegZ = 5 };
+inline constexpr std::size_t kFaces = 6;
+/// Outward unit normals of the faces in B, indexed by Face.
+inline constexpr std::array<std::array<double, 3>, kFaces> kFaceNormal_B{{
+    {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+inline constexpr std::uint8_t face_bit(Face f) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(f)); }
+inline constexpr std::uint8_t kAllFaces = 0x3F;
+
+struct HullRegion {
+  std::string name;
+  double density_kg_m3 = 0.0;
+  bool inflatable = false;   // tubes: these are the cubes one may deflate
+};
+
+struct PointMass {
+  std::string name;
+  double mass_kg = 0.0;
+  Eigen::Vector3d p_B_m = Eigen::Vector3d::Zero();
+};
+
+/// The voxelised hull: SoA arrays of length size(). Immutable after load except inflation.
+class HullCubes {
+ public:
+  std::size_t size() const noexcept { return x_.size(); }
+  double edge_m() const noexcept { return h_; }
+  double cube_volume_m3() const noexcept { return h_ * h_ * h_; }
+  double face_area_m2() const noexcept { return h_ * h_; }
+
+  // Cube centres in B.
+  const std::vector<double>& x_B() const noexcept { return x_; }
+  const std::vector<double>& y_B() const noexcept { return y_; }
+  const std::vector<double>& z_B() const noexcept { return z_; }
+  Eigen::Vector3d p_B(std::size_t i) const noexcept { return {x_[i], y_[i], z_[i]}; }
+  /// Lattice indices (centre = (index + 1/2) h).
+  const std::vector<std::array<std::int32_t, 3>>& lattice() const noexcept { return ijk_; }
+  const std::vector<double>& mass_kg() const noexcept { return m_; }
+  const std::vector<std::uint8_t>& region() const noexcept { return region_; }
+  const std::vector<HullRegion>& regions() const noexcept { return regions_; }
+  /// Bit f set = face f exposed (not shared with another cube).
+  const std::vector<std::uint8_t>& exposed_faces() const noexcept { return exposed_; }
+  bool exposed(std::size_t i, Face f) const noexcept { return (exposed_[i] & face_bit(f)) != 0; }
+  std::size_t exposed_face_count() const noexcept;
+
+  std::size_t helix_cube() const noexcept { return helix_; }
+  const Eigen::Vector3d& p_B_helix() const noexcept { return p_B_helix_; }
+  const std::vector<PointMass>& point_masses() const noexcept { return points_; }
+
+  /// Totals including point masses.
+  double total_mass_kg() const noexcept { return total_mass_; }
+  double cubes_mass_kg() const noexcept { return cubes_mass_; }
+  const Eigen::Vector3d& p_BCm() const noexcept { return p_BCm_; }
+  /// Inertia about the centre of mass, expressed in B.
+  const Eigen::Matrix3d& I_Bcm_B() const noexcept { return I_Bcm_B_; }
+  /// Bounding box of the cubes (of their faces, not centres) in B.
+  const Eigen::Vector3d& box_min_B() const noexcept { return box_min_; }
+  const Eigen::Vector3d& box_max_B() const noexcept { return box_max_; }
+
+  /// Run-time deflation (noexcept, no allocation). Out-of-range index: ignored, returns false.
+  const std::vector<double>& inflation() const noexcept { return inflation_; }
+  bool set_inflation(std::size_t i, double fraction) noexcept;     // clamped to [0, 1]
+  bool set_deflated(std::size_t i, bool deflated) noexcept { return set_inflation(i, deflated ? 0.0 : 1.0); }
+  /// Sets every cube of a region; returns the number of cubes changed (0 for a bad region).
+  std::size_t set_region_inflation(std::uint8_t region, double fraction) noexcept;
+  bool deflated(std::size_t i) const noexcept { return i < size() && inflation_[i] < 1.0; }
+
+  /// Builds a hull from raw lattice cells (load time): cube i has centre (ijk + 1/2) h and
+  /// region region_of[i]. Computes masses, exposed faces, totals and the helix cube. Throws
+  /// std::invalid_argument on zero cubes, h out of range, duplicate cells, a bad region index
+  /// or a negative/non-finite density or point mass.
+  static HullCubes from_lattice(double h, const std::vector<std::array<std::int32_t, 3>>& ijk,
+                                const std::vector<std::uint8_t>& region_of,
+                                std::vector<HullRegion> regions,
+                                std::vector<PointMass> point_masses,
+                                const Eigen::Vector3d& p_B_helix);
+
+ private:
+  double h_ = 0.0;
+  std::vector<double> x_, y_, z_, m_;
+  std::vector<std::array<std::int32_t, 3>> ijk_;
+  std::vector<std::uint8_t> region_, exposed_;
+  std::vector<double> inflation_;
+  std::vector<HullRegion> regions_;
+  std::vector<PointMass> points_;
+  std::size_t helix_ = 0;
+  Eigen::Vector3d p_B_helix_ = Eigen::Vector3d::Zero();
+  double total_mass_ = 0.0, cubes_mass_ = 0.0;
+  Eigen::Vector3d p_BCm_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I_Bcm_B_ = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d box_min_ = Eigen::Vector3d::Zero(), box_max_ = Eigen::Vector3d::Zero();
+};
+
+/// How the lattice size is chosen: exactly one of cube_size_m (> 0) or target_cubes (> 0).
+struct VoxelSpec {
+  double cube_size_m = 0.0;      // edge h, 0.005 .. 2 m
+  std::size_t target_cubes = 0;  // 10 .. 2,000,000; h is bisected to approach it
+};
+inline constexpr double kMinCubeSize_m = 0.005;
+inline constexpr double kMaxCubeSize_m = 2.0;
+
+/// A parametric rigid-inflatable boat (RIB). Defaults: a 6.2 m Duarry Brio 620 (plausible values;
+/// docs/sea_hull.md). The solid is the union of
+///  - the RIGID hull: for 0 <= x <= length_m - tube_diameter_m/2, a V bottom of deadrise
+///    `deadrise_deg` above the keel line z_k(x) (0 aft of keel_rise_start, rising parabolically
+///    to -bow_rise_m at the bow), half-width = the tube centre line's |y|, up to the floor at
+///    z = -floor_height_m (the cockpit above the floor is open: no volume);
+///  - two TUBES of diameter tube_diameter_m whose centre line runs at |y| = beam/2 - r from
+///    x = -tube_aft_overhang_m to x_bow_start = bow_start_fraction * length, then converges on a
+///    quarter ellipse to the bow point (x = length - r, y = 0), centre height z = -tube_centre_height_m
+///    aft, rising by tube_bow_rise_m at the bow (linear from x_bow_start).
+struct RibParams {
+  double length_m = 6.2;
+  double beam_m = 2.5;
+  double tube_diameter_m = 0.5;
+  double deadrise_deg = 22.0;
+  double floor_height_m = 0.42;          // rigid hull solid from the keel up to this height
+  double tube_centre_height_m = 0.55;    // above the keel
+  double tube_aft_overhang_m = 0.35;     // tube cones behind the transom
+  double bow_start_fraction = 0.62;      // tubes start converging here
+  double tube_bow_rise_m = 0.25;
+  double keel_rise_start_fraction = 0.55;
+  double bow_rise_m = 0.45;              // keel rises this much at the bow
+  std::uint8_t tube_region = 0;          // index into the region list
+  std::uint8_t hull_region = 1;
+};
+
+/// Inside test of the parametric RIB (region index or -1 when outside). Exposed for tests/plots.
+int rib_region_at(const RibParams& p, const Eigen::Vector3d& p_B);
+
+/// A closed triangle mesh (vertices welded).
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::string source;   // file name, for messages
+};
+/// Reads an ASCII or binary STL (detected by content). Vertices closer than weld_tol_m are merged.
+/// Throws std::runtime_error naming the file on a read/format error.
+TriangleMesh load_stl(const std::string& path, double weld_tol_m = 1e-6);
+/// Writes a binary or ASCII STL (tests, docs).
+void save_stl(const TriangleMesh& mesh, const std::string& path, bool binary);
+/// Number of edges not shared by exactly two triangles (0 = closed/watertight).
+std::size_t open_edge_count(const TriangleMesh& mesh);
+
+/// One mesh of a mesh-built hull: cubes whose centre is inside it get `region`. Later entries win
+/// where meshes overlap. The mesh is transformed p_B = scale * p_file + offset_B.
+struct MeshPart {
+  TriangleMesh mesh;
+  std::uint8_t region = 0;
+  double scale = 1.0;
+  Eigen::Vector3d offset_B_m = Eigen::Vector3d::Zero();
+};
+
+/// Builders. Throw std::invalid_argument on bad parameters (zero cubes, size out of range,
+/// negative density, bad region index) and std::runtime_error on an open mesh (naming it).
+HullCubes build_rib(const RibParams& params, const VoxelSpec& voxel,
+                    std::vector<HullRegion> regions, std::vector<PointMass> point_masses,
+                    const Eigen::Vector3d& p_B_helix);
+HullCubes build_from_meshes(const std::vector<MeshPart>& parts, const VoxelSpec& voxel,
+                            std::vector<HullRegion> regions, std::vector<PointMass> point_masses,
+                            const Eigen::Vector3d& p_B_helix);
+
+/// Reads a `hull:` mapping (keys in docs/sea_hull.md; example config/boat/hull_brio620.yaml).
+/// Mesh file names are relative to base_dir. Throws config::ConfigError with file and key.
+HullCubes load_hull(const config::Node& hull_section, const std::string& base_dir);
+/// Loads a standalone file whose top-level key is `hull:` (refuses unknown keys).
+HullCubes load_hull_file(const std::string& path);
+
+}  // namespace wavecue::physics

@@ -1,0 +1,231 @@
+#pragma once
+// The sea: an input of the boat model (paper, section 2, assumptions 2-5). The model only needs
+// the surface height, its slope and the water velocity at points (x, y) at time t; how the
+// surface is made is this library's business.
+//
+// FRAMES AND SIGNS (core/conventions.hpp)
+//   World W is NED (x north, y east, z down). The calm surface is z = 0. The wave height eta is
+//   positive UP, so the free surface is the set z = -eta(x, y, t). A point p_W is under water
+//   when p_W.z() > -eta(p_W.x(), p_W.y(), t). Slopes are d(eta)/dx, d(eta)/dy (of the height,
+//   positive when the surface rises towards +x / +y). Velocities are in W (NED: vz > 0 is
+//   downwards).
+//
+// WATER VELOCITY  = current_W (a constant vector from config, the paper's "swell vector") plus
+//   the wave orbital velocity of the surface particle found at (x, y), see GerstnerSea.
+// WIND            = wind_W (constant vector from config, m/s, W frame). The sea only stores it;
+//   wind shadowing by other ships is the boat model's business.
+//
+// THE BOAT'S EFFECT ON THE SEA (assumption 4) is left to the sea: CompositeSea adds any number
+//   (up to kMaxDisturbances) of SeaDisturbance objects (wakes, a hull's depression...) on top of a
+//   base sea. A disturbance may be updated by its owner between steps (never during evaluate()).
+//
+// HOT PATH: Sea::evaluate() takes N points (SoA, caller-owned arrays) and fills caller-owned
+//   arrays. It is const, noexcept, allocation-free and lock-free, so several threads may call it
+//   on the same sea. Optional outputs (slopes, velocities) are skipped when their pointer is null.
+//
+// Everything else (construction, loading) happens once at start-up and may throw.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "wavecue/core/conventions.hpp"
+
+namespace wavecue::config {
+class Node;
+}
+
+namespace wavecue::physics {
+
+/// One sinusoidal wave component, exactly what GerstnerSea sums (also what the image generator
+/// needs to render the same sea). Phase of the component at undisplaced point (x0, y0), time t:
+///   theta = kx*x0 + ky*y0 - omega*t + phase
+/// height contribution A*sin(theta); horizontal Gerstner displacement q*A*(kx,ky)/|k|*cos(theta).
+struct WaveComponent {
+  double amplitude_m = 0.0;   // A
+  double kx_rad_m = 0.0;      // wavenumber vector k in W (points where the wave travels TO)
+  double ky_rad_m = 0.0;
+  double omega_rad_s = 0.0;   // angular frequency (deep water: omega^2 = g |k|)
+  double phase_rad = 0.0;     // phi
+  double steepness = 0.0;     // q_i (Finch's Q_i), dimensionless; q_i*A*|k| summed <= 1
+};
+
+/// Input points of a batched evaluation: n points (x_W[i], y_W[i]).
+struct SeaPoints {
+  std::size_t n = 0;
+  const double* x_W = nullptr;
+  const double* y_W = nullptr;
+};
+
+/// Output arrays of a batched evaluation (each of length n, caller-owned). eta_m is required;
+/// any other pointer may be null, then that quantity is not computed.
+struct SeaSamples {
+  double* eta_m = nullptr;       // surface height, positive up
+  double* deta_dx = nullptr;     // slope of eta along x_W
+  double* deta_dy = nullptr;     // slope of eta along y_W
+  double* vx_W_m_s = nullptr;    // water velocity at the surface point, W frame (NED)
+  double* vy_W_m_s = nullptr;
+  double* vz_W_m_s = nullptr;    // positive down
+};
+
+/// Everything about the sea at one point (scalar convenience).
+struct SeaPoint {
+  double eta_m = 0.0;
+  double deta_dx = 0.0;
+  double deta_dy = 0.0;
+  Eigen::Vector3d v_W_m_s = Eigen::Vector3d::Zero();
+};
+
+/// The abstract sea.
+class Sea {
+ public:
+  virtual ~Sea() = default;
+
+  /// Batched evaluation (the hot path). Const, noexcept, no allocation; cost O(n * components).
+  virtual void evaluate(const SeaPoints& points, time_ns t, const SeaSamples& out) const noexcept = 0;
+
+  /// Scalar conveniences: evaluate() with n = 1 (identical results to the batched call).
+  double height(double x_W, double y_W, time_ns t) const noexcept;
+  SeaPoint sample(double x_W, double y_W, time_ns t) const noexcept;
+  Eigen::Vector3d velocity_W(double x_W, double y_W, time_ns t) const noexcept;
+
+  /// Wave components (empty for seas that are not sums of waves).
+  virtual std::span<const WaveComponent> components() const noexcept { return {}; }
+  /// A short name for logs ("flat", "gerstner", "composite").
+  virtual std::string_view kind() const noexcept = 0;
+
+  const Eigen::Vector3d& wind_W() const noexcept { return wind_W_; }
+  const Eigen::Vector3d& current_W() const noexcept { return current_W_; }
+  /// Not for the per-cycle path of a shared sea while others evaluate it (plain stores).
+  void set_wind_W(const Eigen::Vector3d& w) noexcept { wind_W_ = w; }
+  void set_current_W(const Eigen::Vector3d& c) noexcept { current_W_ = c; }
+
+ protected:
+  Eigen::Vector3d wind_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d current_W_ = Eigen::Vector3d::Zero();
+};
+
+/// Calm water: eta = 0, zero slope, velocity = current_W.
+class FlatSea final : public Sea {
+ public:
+  FlatSea() = default;
+  FlatSea(const Eigen::Vector3d& wind_W, const Eigen::Vector3d& current_W);
+  void evaluate(const SeaPoints& points, time_ns t, const SeaSamples& out) const noexcept override;
+  std::string_view kind() const noexcept override { return "flat"; }
+};
+
+/// Spectrum used to build Gerstner components from a sea state.
+enum class Spectrum : std::uint8_t { PiersonMoskowitz, Jonswap };
+
+/// A sea state from which components are drawn (load time only).
+struct SeaState {
+  Spectrum spectrum = Spectrum::PiersonMoskowitz;
+  double hs_m = 1.0;                  // significant wave height, Hs = 4 sqrt(m0)
+  double tp_s = 5.0;                  // peak period, omega_p = 2 pi / Tp
+  double gamma = 3.3;                 // JONSWAP peak enhancement (ignored for PM)
+  double mean_direction_rad = 0.0;    // direction the waves travel TO, from north (x_W) towards east
+  double spreading_s = 0.0;           // cos-2s spreading D(a) ~ cos^(2s)((a-mean)/2); 0 = long-crested
+  int components = 32;                // 1 .. kMaxComponents
+  std::uint64_t seed = 1;             // phases, frequency jitter, directions (deterministic)
+  double steepness_q = 0.5;           // Finch's global Q in [0, 1]
+  double omega_min_factor = 0.6;      // components cover [f_min*omega_p, f_max*omega_p]
+  double omega_max_factor = 3.0;
+};
+
+/// Finch 2004 (GPU Gems ch. 1) sum of Gerstner waves.
+///
+/// A surface particle with undisplaced horizontal position p0 = (x0, y0) sits at
+///   P(p0, t) = ( p0 + sum_i q_i A_i d_i cos(theta_i),   height  sum_i A_i sin(theta_i) )
+///   theta_i = k_i . p0 - omega_i t + phi_i,   d_i = k_i / |k_i|
+/// HEIGHT AT A FIXED (x, y): p0 is found by a fixed number M (height_iterations, 0..4, default 2)
+///   of fixed-point iterations p0 <- p - sum_i q_i A_i d_i cos(theta_i(p0)), starting at p0 = p.
+///   The map's contraction factor is at most sum_i q_i A_i |k_i| <= Q < 1, so the horizontal
+///   error after M iterations is <= Q^(M+1) * sum_i q_i A_i. M = 0 is the plain non-displaced
+///   sum (exact for Q = 0). Then eta = sum_i A_i sin(theta_i(p0)).
+/// SLOPE at (x, y): g0 = sum_i A_i k_i cos(theta_i) (gradient wrt p0), J = dP/dp0 = I - sum_i q_i
+///   A_i d_i k_i^T sin(theta_i); grad eta = J^-T g0 (exact for the converged p0).
+/// VELOCITY: linear (Airy) orbital velocity of the surface particle at that phase, plus current:
+///   v_horizontal = sum_i A_i omega_i d_i sin(theta_i);  d(eta)/dt = -sum_i A_i omega_i cos(theta_i);
+///   vz_W (NED, down) = -d(eta)/dt. (For q_i = 1 this is exactly the Gerstner particle velocity;
+///   for smaller q_i the displayed crest is less sharp but the drag sees the physical orbit.)
+/// STEEPNESS from a sea state: q_i = min(1, Q / (|k_i| A_i N)), so sum_i q_i A_i |k_i| <= Q (no loops).
+/// DISPERSION (deep water): omega = sqrt(g |k|).
+/// SPECTRA (omega in rad/s, omega_p = 2 pi / Tp):
+///   PM (Bretschneider two-parameter form): S(w) = 5/16 Hs^2 wp^4 / w^5 exp(-5/4 (wp/w)^4), whose
+///     m0 = Hs^2/16 exactly; with alpha = 0.0081 (the one-parameter PM) this is Tp = 5.0 s at Hs 1 m.
+///   JONSWAP: S_PM(w) * gamma^r, r = exp(-(w-wp)^2 / (2 sigma^2 wp^2)), sigma 0.07 (w<=wp) / 0.09,
+///     scaled by a factor (fine numerical integral on (0, inf)) so that m0 = Hs^2/16.
+///   N components over [f_min wp, f_max wp] in equal bins dw; omega_i = bin centre + seeded
+///   jitter in +-dw/4 (avoids a repeat period); A_i = sqrt(2 S(omega_i) dw); phase uniform in
+///   [0, 2pi); direction sampled from the cos-2s spreading (s = 0: all at the mean direction).
+///   The truncated tails lose a little energy: the test checks 4 sqrt(sum A_i^2/2) within 5 % of Hs.
+/// FAST SINE: evaluate() uses its own branch-free sincos (Cody-Waite 3-term reduction, Cephes
+///   minimax polynomials on [-pi/4, pi/4], |error| < 2e-16 for |theta| < 1e8) in SoA loops
+///   over chunks of points, compiled for AVX2 and baseline x86-64 (function multiversioning).
+class GerstnerSea final : public Sea {
+ public:
+  static constexpr std::size_t kMaxComponents = 64;
+
+  /// Explicit components (wind/current default to zero). Throws std::invalid_argument when
+  /// there are more than kMaxComponents, a value is not finite, or the steepness sum exceeds 1.
+  explicit GerstnerSea(std::span<const WaveComponent> components, int height_iterations = 2);
+  /// Components drawn from a sea state (see above). Throws std::invalid_argument on bad values.
+  static GerstnerSea from_state(const SeaState& state, int height_iterations = 2);
+
+  void evaluate(const SeaPoints& points, time_ns t, const SeaSamples& out) const noexcept override;
+  std::span<const WaveComponent> components() const noexcept override {
+    return {components_.data(), count_};
+  }
+  std::string_view kind() const noexcept override { return "gerstner"; }
+  int height_iterations() const noexcept { return iterations_; }
+  /// 4 sqrt(m0) of the components: 4 sqrt(sum A_i^2 / 2).
+  double significant_height_m() const noexcept;
+
+ private:
+  std::array<WaveComponent, kMaxComponents> components_{};
+  std::size_t count_ = 0;
+  int iterations_ = 2;
+  // SoA copies for the kernel (padded with zero-amplitude components).
+  alignas(64) std::array<double, kMaxComponents> a_{}, kx_{}, ky_{}, w_{}, ph_{}, qax_{}, qay_{};
+};
+
+/// Something that adds to a base sea (the boat's effect on the water: wakes, depressions).
+/// add() must follow Sea::evaluate's rules (noexcept, no allocation) and ADD to every non-null
+/// output array (height, slopes, velocities) for the given points.
+class SeaDisturbance {
+ public:
+  virtual ~SeaDisturbance() = default;
+  virtual void add(const SeaPoints& points, time_ns t, const SeaSamples& out) const noexcept = 0;
+};
+
+/// A base sea plus disturbances (paper assumption 4's seam). Wind and current are the base's.
+class CompositeSea final : public Sea {
+ public:
+  static constexpr std::size_t kMaxDisturbances = 8;
+  explicit CompositeSea(std::shared_ptr<const Sea> base);
+  /// Load time. Throws std::length_error beyond kMaxDisturbances, std::invalid_argument on null.
+  void add_disturbance(std::shared_ptr<const SeaDisturbance> d);
+  void evaluate(const SeaPoints& points, time_ns t, const SeaSamples& out) const noexcept override;
+  std::span<const WaveComponent> components() const noexcept override { return base_->components(); }
+  std::string_view kind() const noexcept override { return "composite"; }
+  const Sea& base() const noexcept { return *base_; }
+
+ private:
+  std::shared_ptr<const Sea> base_;
+  std::array<std::shared_ptr<const SeaDisturbance>, kMaxDisturbances> disturbances_{};
+  std::size_t count_ = 0;
+};
+
+/// Reads a `sea:` mapping (config/sea/*.yaml; keys in docs/sea_hull.md). Throws
+/// config::ConfigError naming the file and key on bad input.
+std::shared_ptr<Sea> load_sea(const config::Node& sea_section);
+/// Loads a file whose top-level key is `sea:` and refuses unknown keys (root.finish()).
+std::shared_ptr<Sea> load_sea_file(const std::string& path);
+
+}  // namespace wavecue::physics
