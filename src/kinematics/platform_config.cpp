@@ -1,0 +1,221 @@
+// Loads config/platform/*.yaml into PlatformConfig (keys: docs/kinematics.md) and checks that
+// the geometry is consistent with the rating it claims, once, at load time.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+#include "wavecue/config/node.hpp"
+#include "wavecue/kinematics/platform_config.hpp"
+#include "wavecue/kinematics/stewart.hpp"
+
+#ifndef WAVECUE_SOURCE_DIR
+#define WAVECUE_SOURCE_DIR "."
+#endif
+
+namespace wavecue::kinematics {
+
+namespace {
+
+using config::ConfigError;
+using config::Node;
+
+const char* const kLegKeys[kLegCount] = {"leg0", "leg1", "leg2", "leg3", "leg4", "leg5"};
+const char* const kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// One ring of joints: either explicit (joints_m: {leg0: [x,y,z], ...}) or generated from
+// radius_m / pair_half_angle_deg / first_pair_deg / z_m. `platform` selects the pairing.
+std::array<Eigen::Vector3d, kLegCount> read_ring(const Node& n, bool platform) {
+  std::array<Eigen::Vector3d, kLegCount> out{};
+  const bool explicit_list = n.has("joints_m");
+  const bool generated = n.has("radius_m") || n.has("pair_half_angle_deg");
+  if (explicit_list && generated)
+    n.fail("joints_m", "give either joints_m or radius_m + pair_half_angle_deg, not both");
+  if (explicit_list) {
+    const Node j = n.child("joints_m");
+    for (int i = 0; i < kLegCount; ++i) {
+      const auto v = j.vec<3>(kLegKeys[i], -5.0, 5.0);
+      out[i] = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    return out;
+  }
+  const double r = n.number("radius_m", 0.05, 5.0);
+  const double half = deg_to_rad(n.number("pair_half_angle_deg", 0.0, 59.0));
+  const double first = deg_to_rad(n.number_or("first_pair_deg", platform ? 60.0 : 0.0, -180, 360));
+  const double z = n.number_or("z_m", 0.0, -1.0, 1.0);
+  for (int k = 0; k < 3; ++k) {
+    const double c = first + k * 2.0 * std::numbers::pi / 3.0;
+    // Base pair k holds legs 2k (-half), 2k+1 (+half); platform pair k holds legs 2k+1
+    // (-half) and 2k+2 mod 6 (+half), so each leg crosses to the neighbouring pair.
+    const int lo = platform ? 2 * k + 1 : 2 * k;
+    const int hi = platform ? (2 * k + 2) % kLegCount : 2 * k + 1;
+    out[lo] = Eigen::Vector3d(r * std::cos(c - half), r * std::sin(c - half), z);
+    out[hi] = Eigen::Vector3d(r * std::cos(c + half), r * std::sin(c + half), z);
+  }
+  return out;
+}
+
+PlatformPose read_pose(const Node& n) {
+  return PlatformPose{n.number("x_m", -1, 1),
+                      n.number("y_m", -1, 1),
+                      n.number("z_m", -1, 1),
+                      deg_to_rad(n.number("roll_deg", -90, 90)),
+                      deg_to_rad(n.number("pitch_deg", -90, 90)),
+                      deg_to_rad(n.number("yaw_deg", -180, 180))};
+}
+
+PlatformConfig build(const Node& root) {
+  PlatformConfig c;
+  c.source = root.file();
+  c.name = root.text("name");
+
+  const Node geo = root.child("geometry");
+  c.home_height_m = geo.number("home_height_m", 0.05, 5.0);
+  const Node base = geo.child("base");
+  const Node plat = geo.child("platform");
+  c.b_F = read_ring(base, false);
+  c.a_P = read_ring(plat, true);
+  const std::string axis_mode = geo.choice_or("cone_axis", "home_leg", {"home_leg", "normal"});
+
+  const Node legs = root.child("legs");
+  if (legs.has("min_length_m") == legs.has("retracted_length_m"))
+    legs.fail("min_length_m", "give exactly one of min_length_m or retracted_length_m");
+  c.leg_min_m = legs.has("min_length_m") ? legs.number("min_length_m", 0.05, 10.0)
+                                         : legs.number("retracted_length_m", 0.05, 10.0);
+  if (legs.has("max_length_m") == legs.has("stroke_m"))
+    legs.fail("max_length_m", "give exactly one of max_length_m or stroke_m");
+  c.leg_max_m = legs.has("max_length_m") ? legs.number("max_length_m", 0.05, 20.0)
+                                         : c.leg_min_m + legs.number("stroke_m", 0.005, 10.0);
+  if (!(c.leg_max_m > c.leg_min_m))
+    legs.fail(legs.has("max_length_m") ? "max_length_m" : "stroke_m",
+              "the longest leg must be longer than the shortest");
+  c.stroke_margin_m = legs.number("stroke_margin_m", 0.0, 0.5);
+  if (!(2.0 * c.stroke_margin_m < c.leg_max_m - c.leg_min_m))
+    legs.fail("stroke_margin_m", "twice the margin must be less than the stroke (" +
+                                     fmt(c.leg_max_m - c.leg_min_m) + " m)");
+  c.leg_diameter_m = legs.number("diameter_m", 0.0, 1.0);
+  c.leg_clearance_min_m = legs.number_or("clearance_min_m", 0.0, 0.0, 0.5);
+
+  const Node joints = root.child("joints");
+  c.base_cone_max_rad = deg_to_rad(joints.number("base_cone_max_deg", 1.0, 90.0));
+  c.platform_cone_max_rad = deg_to_rad(joints.number("platform_cone_max_deg", 1.0, 90.0));
+
+  const Node sing = root.child("singularity");
+  c.condition_max = sing.number("condition_max", 1.0, 1e6);
+  double mean_r = 0;
+  for (const auto& a : c.a_P) mean_r += a.head<2>().norm() / kLegCount;
+  c.char_length_m = sing.number_or("char_length_m", mean_r, 0.01, 10.0);
+
+  c.settled_pose = read_pose(root.child("settled_pose"));
+
+  const Node act = root.child("actuator");
+  c.actuator.max_speed_m_s = act.number("max_speed_m_s", 0.001, 10.0);
+  c.actuator.max_accel_m_s2 = act.number("max_accel_m_s2", 0.01, 1000.0);
+  c.actuator.max_force_N = act.number_or("max_force_N", 0.0, 0.0, 1e6);
+
+  const Node lim = root.child("limits");
+  const Node disp = lim.child("displacement");
+  const Node vel = lim.child("velocity");
+  const Node acc = lim.child("acceleration");
+  for (int d = 0; d < 3; ++d) {
+    const std::string n = kDofNames[d];
+    c.limits.displacement[d] = disp.number(n + "_m", 0.0, 2.0);
+    c.limits.velocity[d] = vel.number(n + "_m_s", 0.0, 10.0);
+    c.limits.acceleration[d] = acc.number(n + "_m_s2", 0.0, 100.0);
+  }
+  for (int d = 3; d < 6; ++d) {
+    const std::string n = kDofNames[d];
+    c.limits.displacement[d] = deg_to_rad(disp.number(n + "_deg", 0.0, 89.0));
+    c.limits.velocity[d] = deg_to_rad(vel.number(n + "_deg_s", 0.0, 1000.0));
+    c.limits.acceleration[d] = deg_to_rad(acc.number(n + "_deg_s2", 0.0, 10000.0));
+  }
+  c.limits.payload_kg = lim.number("payload_kg", 0.0, 100000.0);
+
+  // Joint axes (cone centres).
+  for (int i = 0; i < kLegCount; ++i) {
+    const Eigen::Vector3d s = Eigen::Vector3d(0, 0, -c.home_height_m) + c.a_P[i] - c.b_F[i];
+    if (!(s.norm() > 1e-3))
+      geo.fail("home_height_m", "leg " + std::to_string(i) + " has zero length at home");
+    if (axis_mode == "home_leg") {
+      c.base_axis_F[i] = s.normalized();        // base joint points along the home leg
+      c.platform_axis_P[i] = -s.normalized();   // platform joint points back down it
+    } else {
+      c.base_axis_F[i] = Eigen::Vector3d(0, 0, -1);     // up (z is down)
+      c.platform_axis_P[i] = Eigen::Vector3d(0, 0, 1);  // down, in P
+    }
+  }
+
+  root.finish();
+
+  // Cross-checks: the geometry must deliver what the file says it is rated for.
+  const Stewart st(c);
+  const WorkspaceCheck home = st.check(PlatformPose{});
+  if (!home.reachable)
+    geo.fail("home_height_m", "the home pose is outside the workspace (stroke margin " +
+                                  fmt(home.min_stroke_margin_m) + " m, cone margin " +
+                                  fmt(rad_to_deg(home.min_cone_margin_rad)) +
+                                  " deg, clearance " + fmt(home.min_clearance_m) +
+                                  " m, condition " + fmt(home.condition_number) + ")");
+  if (!st.check(c.settled_pose).reachable)
+    root.fail("settled_pose", "the settled (parked) pose is outside the workspace");
+  const Eigen::Matrix<double, 6, 6> J = st.jacobian(PlatformPose{});
+  for (int d = 0; d < 6; ++d) {
+    const std::string n = kDofNames[d];
+    const std::string unit = d < 3 ? "_m" : "_deg";
+    for (double sgn : {-1.0, 1.0}) {
+      std::array<double, 6> q{};
+      q[d] = sgn * c.limits.displacement[d];
+      const WorkspaceCheck w = st.check(PlatformPose::from_array(q));
+      if (!w.reachable)
+        disp.fail(n + unit, "the geometry cannot reach this single-axis limit (" +
+                                std::string(sgn < 0 ? "-" : "+") + ") within the workspace "
+                                "(stroke margin " + fmt(w.min_stroke_margin_m) +
+                                " m, cone margin " + fmt(rad_to_deg(w.min_cone_margin_rad)) +
+                                " deg, clearance " + fmt(w.min_clearance_m) + " m)");
+    }
+    // Single-axis velocity / acceleration ratings at home must be within the actuators'.
+    // (At home Euler rates equal the angular velocity, so J maps them directly.)
+    const double per_unit = J.col(d).cwiseAbs().maxCoeff();
+    if (per_unit * c.limits.velocity[d] > c.actuator.max_speed_m_s * (1 + 1e-12))
+      vel.fail(n + (d < 3 ? "_m_s" : "_deg_s"),
+               "needs a leg speed of " + fmt(per_unit * c.limits.velocity[d]) +
+                   " m/s at home, above actuator.max_speed_m_s");
+    if (per_unit * c.limits.acceleration[d] > c.actuator.max_accel_m_s2 * (1 + 1e-12))
+      acc.fail(n + (d < 3 ? "_m_s2" : "_deg_s2"),
+               "needs a leg acceleration of " + fmt(per_unit * c.limits.acceleration[d]) +
+                   " m/s^2 at home, above actuator.max_accel_m_s2");
+  }
+  return c;
+}
+
+}  // namespace
+
+PlatformConfig load_platform_config(const std::string& path) {
+  return build(Node::load_file(path));
+}
+
+PlatformConfig load_platform_config_string(const std::string& text, const std::string& name) {
+  return build(Node::load_string(text, name));
+}
+
+std::string default_platform_config_path() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("WAVECUE_PLATFORM_CONFIG"); env && *env) return env;
+  const std::string rel = "config/platform/electric500.yaml";
+  const std::string src = std::string(WAVECUE_SOURCE_DIR) + "/" + rel;
+  std::error_code ec;
+  if (fs::exists(src, ec)) return src;
+  if (fs::exists(rel, ec)) return rel;
+  return src;
+}
+
+}  // namespace wavecue::kinematics
