@@ -1,0 +1,70 @@
+#pragma once
+// Safety-layer limits and watchdog settings, loaded once from config/safety/*.yaml and
+// validated against the platform's mechanical rating (kinematics::PlatformConfig::limits and
+// ::actuator). docs/safety.md lists every key with unit and range.
+//
+// Refused at load (config::ConfigError with file, key, value and allowed range):
+//  - any pose, velocity or acceleration limit above the platform's rating;
+//  - leg speed / acceleration above the actuator's rating; a stroke margin smaller than the
+//    platform's own or larger than a quarter of the stroke;
+//  - inconsistent sets: a jerk so low that a braking plan from full speed does not fit in half
+//    of the box (see axis_limiter.hpp, invariance), ramp fractions outside (0, 1], a
+//    following-error window longer than the feedback history, etc.;
+//  - a settled pose outside the reachable workspace.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "wavecue/core/types.hpp"
+#include "wavecue/kinematics/platform_config.hpp"
+#include "wavecue/safety/axis_limiter.hpp"
+
+namespace wavecue::safety {
+
+inline constexpr int kDofCount = 6;
+/// Feedback history kept for following-error and FK checks (cycles).
+inline constexpr int kHistory = 16;
+
+struct SafetyConfig {
+  std::string source;                    // file it came from
+  time_ns period_ns = kNsPerMs;          // cycle period T the limits are measured at
+  // Pose space, per Dof (kinematics::Dof order: surge, sway, heave, roll, pitch, yaw), SI.
+  std::array<AxisLimits, kDofCount> axis{};   // Table-1 box (symmetric), V, A, J
+  PlatformPose settled{};                // parked pose (from the platform config)
+  // Leg space.
+  double leg_lo_m = 0, leg_hi_m = 0;     // usable stroke (min + margin, max - margin)
+  double leg_speed_max_m_s = 0;
+  double leg_accel_max_m_s2 = 0;
+  double leg_brake_fraction = 0.5;       // share of leg_accel_max assumed for look-ahead braking
+  bool check_workspace = true;           // also require Stewart::check() (cones, clearance)
+  // Ramps (engage / park): quintic profile limited to these fractions of V, A, J.
+  double ramp_fraction = 0.3;
+  double ramp_min_s = 0.5;
+  // Stop detection (controlled stop finished).
+  double stop_speed_m_s = 1e-4, stop_rate_rad_s = 2e-4;
+  // Watchdogs.
+  int stale_cycles = 20;                 // no new valid cue for N cycles while ENGAGED
+  int overrun_window_cycles = 1000;      // sliding window
+  int overrun_max = 20;                  // more overruns than this in the window -> fault
+  int late_factor_percent = 150;         // a cycle later than this % of T counts as overrun
+  int feedback_lost_cycles = 5;          // have_feedback false for N cycles -> fault
+  int feedback_delay_cycles = 2;         // actual legs lag the command by this many cycles
+  double following_error_m = 0.005;      // |command(k - delay) - actual(k)| per leg
+  int following_error_cycles = 10;       // consecutive cycles above -> fault
+  int fk_every_cycles = 10;              // FK of the actual legs every N cycles
+  double fk_tolerance_m = 0.005;         // FK pose vs the command (delayed), linear
+  double fk_tolerance_rad = 0.0175;      // and angular (1 deg)
+  int fk_mismatch_checks = 3;            // consecutive FK checks above -> fault
+  double settled_tolerance_m = 0.003;    // legs within this of settled = "platform parked"
+};
+
+/// Loads config/safety/<file>.yaml and validates it against `platform`. Throws ConfigError.
+SafetyConfig load_safety_file(const std::string& path, const kinematics::PlatformConfig& platform);
+SafetyConfig load_safety_string(const std::string& text, const std::string& name,
+                                const kinematics::PlatformConfig& platform);
+/// config/safety/default.yaml found like the platform file ($WAVECUE_SAFETY_CONFIG, source dir,
+/// working directory).
+std::string default_safety_config_path();
+
+}  // namespace wavecue::safety
