@@ -1,0 +1,92 @@
+#pragma once
+// Controller configuration (config/rt/default.yaml): threads, cores, priorities, periods, the
+// files of every subsystem, shared memory, console socket, recording, helm and environment.
+// Loaded and validated once at start-up (wavecue::config::Node: typed, ranged, unknown keys
+// refused). Keys and meanings: docs/realtime.md, "Configuration".
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "wavecue/core/conventions.hpp"
+#include "wavecue/rt/thread.hpp"
+
+namespace wavecue::config { class Node; }
+
+namespace wavecue::rt {
+
+enum class HelmSource : std::uint8_t { kFixed, kScenario, kEvdev, kCan };
+const char* to_string(HelmSource s) noexcept;
+
+struct RtThreads {
+  ThreadConfig physics;   // 1 kHz, catch-up (sim time keeps pace with wall time)
+  ThreadConfig motion;    // 1 kHz, skip (a setpoint for a past moment is useless)
+  time_ns motion_phase = 500 * kNsPerUs;  // motion grid = physics grid + phase
+  int service_cpu = -1;   // non-RT threads (publisher, recorder, console, helm): core or -1
+};
+
+struct ShmConfig {
+  bool enabled = true;
+  std::string name = "/wavecue";
+  double publish_hz = 250.0;
+  time_ns stale_after = 200 * kNsPerMs;
+};
+
+struct ConsoleConfig {
+  bool enabled = true;
+  std::string socket_path = "/tmp/wavecue.sock";
+  std::uint32_t mode = 0660;   // file permissions guard the socket
+};
+
+struct RecordingConfig {
+  bool enabled = true;
+  std::string path = "out/wavecue.rec";
+  time_ns drain_period = 10 * kNsPerMs;
+};
+
+struct HelmConfig {
+  HelmSource source = HelmSource::kScenario;
+  std::string scenario;               // helm scenario file (source scenario)
+  std::string evdev_device;           // /dev/input/eventN (source evdev)
+  std::uint32_t can_id = 0x1A0;       // instrumented helm frame id (source can)
+  double throttle = 0.0;              // source fixed
+  double rudder_deg = 0.0;
+  // evdev axis mapping (ABS_* codes) and inversion
+  int evdev_throttle_axis = 1;        // ABS_Y
+  int evdev_rudder_axis = 0;          // ABS_X
+  bool evdev_invert_throttle = true;  // stick forward is negative on most pads
+  double max_rudder_deg = 30.0;       // full stick / full scale CAN value
+};
+
+struct EnvironmentConfig {
+  std::array<double, 3> wind_W_m_s{0, 0, 0};
+  std::array<double, 3> current_W_m_s{0, 0, 0};
+};
+
+struct RtConfig {
+  std::string file;
+  RtThreads threads;
+  bool lock_memory = true;
+  ShmConfig shm;
+  ConsoleConfig console;
+  RecordingConfig recording;
+  HelmConfig helm;
+  EnvironmentConfig environment;
+  // Files of the subsystems (paths relative to the working directory).
+  std::string boat_file = "config/boat/brio620.yaml";
+  std::string sea_file;               // empty = flat sea
+  std::string cueing_file = "config/cueing/default.yaml";
+  std::string platform_file = "config/platform/electric500.yaml";
+  std::string safety_file = "config/safety/default.yaml";
+  std::string can_layout_file = "config/can/fd.yaml";
+  std::array<std::string, 2> can_interfaces{"vcan0", ""};
+  bool can_enabled = true;
+  double duration_s = 0.0;            // 0 = until SIGINT/SIGTERM or `ctl` stop
+  bool auto_engage = false;           // engage as soon as the drives are enabled
+};
+
+RtConfig load_rt_config(const std::string& path);
+RtConfig load_rt_config_string(const std::string& yaml, const std::string& name);
+RtConfig load_rt_config(const config::Node& root);
+
+}  // namespace wavecue::rt
