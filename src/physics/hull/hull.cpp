@@ -1,0 +1,146 @@
+// HullCubes: masses, exposed faces, totals (load time) and run-time inflation setters.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+#include "wavecue/physics/hull.hpp"
+
+namespace wavecue::physics {
+
+namespace {
+
+// 21 bits per signed lattice index (+-1,048,575 cells: far beyond any hull).
+std::uint64_t pack(std::int32_t i, std::int32_t j, std::int32_t k) {
+  constexpr std::int64_t kOff = 1 << 20;
+  return (static_cast<std::uint64_t>(i + kOff) << 42) | (static_cast<std::uint64_t>(j + kOff) << 21) |
+         static_cast<std::uint64_t>(k + kOff);
+}
+
+}  // namespace
+
+HullCubes HullCubes::from_lattice(double h, const std::vector<std::array<std::int32_t, 3>>& ijk,
+                                  const std::vector<std::uint8_t>& region_of,
+                                  std::vector<HullRegion> regions,
+                                  std::vector<PointMass> point_masses,
+                                  const Eigen::Vector3d& p_B_helix) {
+  auto bad = [](const std::string& m) { throw std::invalid_argument("hull: " + m); };
+  if (ijk.empty()) bad("zero cubes (the shape is empty at this cube size)");
+  if (!(h >= kMinCubeSize_m && h <= kMaxCubeSize_m))
+    bad("cube size " + std::to_string(h) + " m outside [" + std::to_string(kMinCubeSize_m) +
+        ", " + std::to_string(kMaxCubeSize_m) + "] m");
+  if (region_of.size() != ijk.size()) bad("region list and cell list differ in length");
+  if (regions.empty() || regions.size() > 255) bad("1..255 regions needed");
+  for (const HullRegion& r : regions)
+    if (!std::isfinite(r.density_kg_m3) || r.density_kg_m3 < 0.0)
+      bad("region '" + r.name + "' has a negative or non-finite density");
+  for (const PointMass& p : point_masses)
+    if (!std::isfinite(p.mass_kg) || p.mass_kg < 0.0 || !p.p_B_m.allFinite())
+      bad("point mass '" + p.name + "' has a negative or non-finite value");
+  if (!p_B_helix.allFinite()) bad("helix point is not finite");
+
+  HullCubes c;
+  c.h_ = h;
+  const std::size_t n = ijk.size();
+  std::unordered_set<std::uint64_t> cells;
+  cells.reserve(2 * n);
+  for (const auto& q : ijk)
+    if (!cells.insert(pack(q[0], q[1], q[2])).second) bad("duplicate lattice cell");
+  c.x_.resize(n);
+  c.y_.resize(n);
+  c.z_.resize(n);
+  c.m_.resize(n);
+  c.exposed_.resize(n);
+  c.inflation_.assign(n, 1.0);
+  c.ijk_ = ijk;
+  c.region_ = region_of;
+  const double vol = h * h * h;
+  static constexpr int kStep[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& q = ijk[i];
+    if (region_of[i] >= regions.size()) bad("cube region index out of range");
+    c.x_[i] = (q[0] + 0.5) * h;
+    c.y_[i] = (q[1] + 0.5) * h;
+    c.z_[i] = (q[2] + 0.5) * h;
+    c.m_[i] = regions[region_of[i]].density_kg_m3 * vol;
+    std::uint8_t mask = 0;
+    for (unsigned f = 0; f < kFaces; ++f)
+      if (!cells.count(pack(q[0] + kStep[f][0], q[1] + kStep[f][1], q[2] + kStep[f][2])))
+        mask = static_cast<std::uint8_t>(mask | (1u << f));
+    c.exposed_[i] = mask;
+  }
+  c.regions_ = std::move(regions);
+  c.points_ = std::move(point_masses);
+  c.p_B_helix_ = p_B_helix;
+
+  // Totals: first moments, then inertia about the CoM (parallel axis, summed about the CoM
+  // directly to avoid the cancellation of "about the origin minus m d^2").
+  double m = 0.0;
+  Eigen::Vector3d mr = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    m += c.m_[i];
+    mr += c.m_[i] * c.p_B(i);
+  }
+  c.cubes_mass_ = m;
+  for (const PointMass& p : c.points_) {
+    m += p.mass_kg;
+    mr += p.mass_kg * p.p_B_m;
+  }
+  if (!(m > 0.0)) bad("total mass is zero (all densities and point masses are zero)");
+  c.total_mass_ = m;
+  c.p_BCm_ = mr / m;
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  auto add_point = [&](double mi, const Eigen::Vector3d& r) {
+    I += mi * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    add_point(c.m_[i], c.p_B(i) - c.p_BCm_);
+    I += Eigen::Matrix3d::Identity() * (c.m_[i] * h * h / 6.0);  // the cube's own inertia
+  }
+  for (const PointMass& p : c.points_) add_point(p.mass_kg, p.p_B_m - c.p_BCm_);
+  c.I_Bcm_B_ = I;
+
+  // Helix cube: nearest cube centre to the configured propeller point.
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = (c.p_B(i) - p_B_helix).squaredNorm();
+    if (d < best) {
+      best = d;
+      c.helix_ = i;
+    }
+  }
+  c.box_min_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  c.box_max_ = -c.box_min_;
+  for (std::size_t i = 0; i < n; ++i) {
+    c.box_min_ = c.box_min_.cwiseMin(c.p_B(i) - Eigen::Vector3d::Constant(h / 2));
+    c.box_max_ = c.box_max_.cwiseMax(c.p_B(i) + Eigen::Vector3d::Constant(h / 2));
+  }
+  return c;
+}
+
+std::size_t HullCubes::exposed_face_count() const noexcept {
+  std::size_t count = 0;
+  for (std::uint8_t m : exposed_) count += static_cast<std::size_t>(__builtin_popcount(m));
+  return count;
+}
+
+bool HullCubes::set_inflation(std::size_t i, double fraction) noexcept {
+  if (i >= size() || !std::isfinite(fraction)) return false;
+  inflation_[i] = std::clamp(fraction, 0.0, 1.0);
+  return true;
+}
+
+std::size_t HullCubes::set_region_inflation(std::uint8_t region, double fraction) noexcept {
+  if (region >= regions_.size() || !std::isfinite(fraction)) return 0;
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (region_[i] == region) {
+      inflation_[i] = std::clamp(fraction, 0.0, 1.0);
+      ++changed;
+    }
+  return changed;
+}
+
+}  // namespace wavecue::physics

@@ -1,0 +1,118 @@
+// Reads a `hull:` mapping (keys: docs/sea_hull.md; example config/boat/hull_brio620.yaml).
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "wavecue/config/node.hpp"
+#include "wavecue/physics/hull.hpp"
+
+namespace wavecue::physics {
+
+namespace {
+
+Eigen::Vector3d vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+std::uint8_t region_index(const config::Node& n, const std::string& key,
+                          const std::vector<HullRegion>& regions, const char* fallback = nullptr) {
+  const std::string name = fallback ? n.text_or(key, fallback) : n.text(key);
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    if (regions[i].name == name) return static_cast<std::uint8_t>(i);
+  n.fail(key, "no region named '" + name + "' in hull.regions");
+}
+
+}  // namespace
+
+HullCubes load_hull(const config::Node& hull, const std::string& base_dir) {
+  // Lattice size.
+  const config::Node vox = hull.child("voxel");
+  VoxelSpec spec;
+  const bool by_size = vox.has("cube_size_m"), by_count = vox.has("target_cubes");
+  if (by_size == by_count)
+    vox.fail(by_size ? "target_cubes" : "cube_size_m",
+             "give exactly one of cube_size_m or target_cubes");
+  if (by_size) spec.cube_size_m = vox.number("cube_size_m", kMinCubeSize_m, kMaxCubeSize_m);
+  if (by_count) spec.target_cubes = static_cast<std::size_t>(vox.integer("target_cubes", 10, 2'000'000));
+
+  // Regions (densities).
+  std::vector<HullRegion> regions;
+  for (const config::Node& r : hull.items("regions", 1, 255)) {
+    HullRegion reg;
+    reg.name = r.text("name");
+    reg.density_kg_m3 = r.number("density_kg_m3", 0.0, 20000.0);
+    reg.inflatable = r.boolean_or("inflatable", false);
+    for (const HullRegion& other : regions)
+      if (other.name == reg.name) r.fail("name", "duplicate region name");
+    regions.push_back(reg);
+  }
+
+  // Point masses.
+  std::vector<PointMass> points;
+  if (hull.has("point_masses"))
+    for (const config::Node& p : hull.items("point_masses", 0, 64)) {
+      PointMass pm;
+      pm.name = p.text("name");
+      pm.mass_kg = p.number("mass_kg", 0.0, 100000.0);
+      pm.p_B_m = vec3(p.vec<3>("position_m", -100.0, 100.0));
+      points.push_back(pm);
+    }
+  const Eigen::Vector3d helix = vec3(hull.vec<3>("helix_point_m", -100.0, 100.0));
+
+  const std::string shape = hull.choice("shape", {"rib", "mesh"});
+  try {
+    if (shape == "rib") {
+      const config::Node r = hull.child("rib");
+      RibParams p;
+      p.length_m = r.number_or("length_m", p.length_m, 1.0, 50.0);
+      p.beam_m = r.number_or("beam_m", p.beam_m, 0.5, 15.0);
+      p.tube_diameter_m = r.number_or("tube_diameter_m", p.tube_diameter_m, 0.05, 3.0);
+      p.deadrise_deg = r.number_or("deadrise_deg", p.deadrise_deg, 0.0, 45.0);
+      p.floor_height_m = r.number_or("floor_height_m", p.floor_height_m, 0.02, 3.0);
+      p.tube_centre_height_m = r.number_or("tube_centre_height_m", p.tube_centre_height_m, 0.0, 3.0);
+      p.tube_aft_overhang_m = r.number_or("tube_aft_overhang_m", p.tube_aft_overhang_m, 0.0, 10.0);
+      p.bow_start_fraction = r.number_or("bow_start_fraction", p.bow_start_fraction, 0.1, 0.95);
+      p.tube_bow_rise_m = r.number_or("tube_bow_rise_m", p.tube_bow_rise_m, 0.0, 3.0);
+      p.keel_rise_start_fraction =
+          r.number_or("keel_rise_start_fraction", p.keel_rise_start_fraction, 0.1, 0.95);
+      p.bow_rise_m = r.number_or("bow_rise_m", p.bow_rise_m, 0.0, 3.0);
+      p.tube_region = region_index(r, "tube_region", regions, "tubes");
+      p.hull_region = region_index(r, "hull_region", regions, "rigid");
+      return build_rib(p, spec, regions, points, helix);
+    }
+    std::vector<MeshPart> parts;
+    for (const config::Node& m : hull.items("meshes", 1, 64)) {
+      MeshPart part;
+      const std::string file = m.text("file");
+      const std::filesystem::path path =
+          std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
+                                                    : std::filesystem::path(base_dir) / file;
+      try {
+        part.mesh = load_stl(path.string());
+      } catch (const std::runtime_error& e) {
+        m.fail("file", e.what());
+      }
+      const std::size_t open = open_edge_count(part.mesh);
+      if (open > 0)
+        m.fail("file", "mesh " + path.string() + " is not closed (" + std::to_string(open) +
+                           " edges not shared by exactly two triangles)");
+      part.region = region_index(m, "region", regions);
+      part.scale = m.number_or("scale", 1.0, 1e-6, 1e6);
+      part.offset_B_m = vec3(m.vec_or<3>("offset_m", {0, 0, 0}, -1000.0, 1000.0));
+      parts.push_back(std::move(part));
+    }
+    return build_from_meshes(parts, spec, regions, points, helix);
+  } catch (const std::invalid_argument& e) {
+    // Cross-field problems found by the builders (e.g. zero cubes at this size).
+    vox.fail(by_size ? "cube_size_m" : "target_cubes", e.what());
+  }
+}
+
+HullCubes load_hull_file(const std::string& path) {
+  const config::Node root = config::Node::load_file(path);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  HullCubes h = load_hull(root.child("hull"), dir.empty() ? "." : dir);
+  root.finish();
+  return h;
+}
+
+}  // namespace wavecue::physics

@@ -1,0 +1,193 @@
+// The parametric RIB (geometry in hull.hpp) and the lattice sizing shared with the mesh builder.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "voxel.hpp"
+#include "wavecue/core/conventions.hpp"
+#include "wavecue/physics/hull.hpp"
+
+namespace wavecue::physics {
+
+namespace detail {
+
+double choose_cube_size(const VoxelSpec& voxel, double volume_m3,
+                        const std::function<std::size_t(double)>& count) {
+  const bool by_size = voxel.cube_size_m > 0.0, by_count = voxel.target_cubes > 0;
+  if (by_size == by_count)
+    throw std::invalid_argument("hull voxel: give exactly one of cube_size_m or target_cubes");
+  if (by_size) {
+    if (!(voxel.cube_size_m >= kMinCubeSize_m && voxel.cube_size_m <= kMaxCubeSize_m))
+      throw std::invalid_argument("hull voxel: cube_size_m outside [0.005, 2] m");
+    return voxel.cube_size_m;
+  }
+  const double target = static_cast<double>(voxel.target_cubes);
+  double h0 = std::cbrt(std::max(volume_m3, 1e-9) / target);
+  h0 = std::clamp(h0, kMinCubeSize_m, kMaxCubeSize_m);
+  double lo = std::max(kMinCubeSize_m, h0 / 1.6), hi = std::min(kMaxCubeSize_m, h0 * 1.6);
+  for (int i = 0; i < 8 && lo > kMinCubeSize_m && static_cast<double>(count(lo)) < target; ++i)
+    lo = std::max(kMinCubeSize_m, lo / 1.6);
+  for (int i = 0; i < 8 && hi < kMaxCubeSize_m && static_cast<double>(count(hi)) > target; ++i)
+    hi = std::min(kMaxCubeSize_m, hi * 1.6);
+  double best_h = h0, best_err = std::abs(static_cast<double>(count(h0)) - target);
+  for (int it = 0; it < 24; ++it) {  // lo: too many cubes, hi: too few
+    const double mid = std::sqrt(lo * hi);
+    const double c = static_cast<double>(count(mid));
+    const double err = std::abs(c - target);
+    if (err < best_err) {
+      best_err = err;
+      best_h = mid;
+    }
+    if (err == 0.0) break;
+    if (c > target)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return best_h;
+}
+
+}  // namespace detail
+
+namespace {
+
+struct RibGeometry {
+  RibParams p;
+  double r, y0, xb, xe, xk, tanb;
+  std::vector<Eigen::Vector3d> centre;  // tube centre line (port aft -> bow -> starboard aft)
+  Eigen::Vector3d lo, hi;               // bounding box
+
+  explicit RibGeometry(const RibParams& q) : p(q) {
+    r = 0.5 * p.tube_diameter_m;
+    y0 = 0.5 * p.beam_m - r;
+    xb = p.bow_start_fraction * p.length_m;
+    xe = p.length_m - r;
+    xk = p.keel_rise_start_fraction * p.length_m;
+    tanb = std::tan(deg_to_rad(p.deadrise_deg));
+    const int kArc = 24;
+    std::vector<Eigen::Vector3d> half;  // starboard, aft to bow
+    half.emplace_back(-p.tube_aft_overhang_m, y0, -p.tube_centre_height_m);
+    for (int i = 0; i <= kArc; ++i) {
+      const double a = 0.5 * std::numbers::pi * i / kArc;
+      const double x = xb + (xe - xb) * std::sin(a);
+      const double y = y0 * std::cos(a);
+      const double rise = p.tube_bow_rise_m * std::sin(a);
+      half.emplace_back(x, y, -p.tube_centre_height_m - rise);
+    }
+    for (auto it = half.rbegin(); it != half.rend(); ++it) centre.emplace_back(it->x(), -it->y(), it->z());
+    for (std::size_t i = 1; i < half.size(); ++i) centre.push_back(half[i]);
+    lo = Eigen::Vector3d(-p.tube_aft_overhang_m - r, -0.5 * p.beam_m, -p.tube_centre_height_m - p.tube_bow_rise_m - r);
+    hi = Eigen::Vector3d(p.length_m, 0.5 * p.beam_m, 0.0);
+    lo.z() = std::min(lo.z(), -p.floor_height_m - p.bow_rise_m);
+  }
+
+  double half_width(double x) const {
+    if (x <= xb) return y0;
+    if (x >= xe) return 0.0;
+    const double s = (x - xb) / (xe - xb);
+    return y0 * std::sqrt(std::max(0.0, 1.0 - s * s));
+  }
+  double keel_z(double x) const {
+    if (x <= xk) return 0.0;
+    const double s = std::min(1.0, (x - xk) / (xe - xk));
+    return -p.bow_rise_m * s * s;
+  }
+  bool in_tube(const Eigen::Vector3d& q) const {
+    const double r2 = r * r;
+    for (std::size_t i = 0; i + 1 < centre.size(); ++i) {
+      const Eigen::Vector3d& a = centre[i];
+      const Eigen::Vector3d ab = centre[i + 1] - a;
+      const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      if ((q - a - t * ab).squaredNorm() <= r2) return true;
+    }
+    return false;
+  }
+  bool in_rigid(const Eigen::Vector3d& q) const {
+    if (q.x() < 0.0 || q.x() > xe) return false;
+    const double ay = std::abs(q.y());
+    if (ay > half_width(q.x())) return false;
+    const double zk = keel_z(q.x());
+    const double bottom = zk - ay * tanb;   // V bottom (z down: smaller z is higher)
+    const double top = zk - p.floor_height_m;
+    return q.z() <= bottom && q.z() >= top;
+  }
+  int region(const Eigen::Vector3d& q) const {
+    if (in_tube(q)) return p.tube_region;   // tubes win where they overlap the rigid hull
+    if (in_rigid(q)) return p.hull_region;
+    return -1;
+  }
+};
+
+void check(const RibParams& p) {
+  auto bad = [](const std::string& m) { throw std::invalid_argument("rib: " + m); };
+  auto in = [](double v, double a, double b) { return std::isfinite(v) && v >= a && v <= b; };
+  if (!in(p.length_m, 1.0, 50.0)) bad("length_m outside [1, 50]");
+  if (!in(p.beam_m, 0.5, 15.0)) bad("beam_m outside [0.5, 15]");
+  if (!in(p.tube_diameter_m, 0.05, 0.45 * p.beam_m)) bad("tube_diameter_m outside [0.05, 0.45 beam]");
+  if (!in(p.deadrise_deg, 0.0, 45.0)) bad("deadrise_deg outside [0, 45]");
+  if (!in(p.floor_height_m, 0.02, 3.0)) bad("floor_height_m outside [0.02, 3]");
+  if (!in(p.tube_centre_height_m, 0.0, 3.0)) bad("tube_centre_height_m outside [0, 3]");
+  if (!in(p.tube_aft_overhang_m, 0.0, 0.3 * p.length_m)) bad("tube_aft_overhang_m outside [0, 0.3 length]");
+  if (!in(p.bow_start_fraction, 0.1, 0.95)) bad("bow_start_fraction outside [0.1, 0.95]");
+  if (!in(p.keel_rise_start_fraction, 0.1, 0.95)) bad("keel_rise_start_fraction outside [0.1, 0.95]");
+  if (!in(p.tube_bow_rise_m, 0.0, 3.0)) bad("tube_bow_rise_m outside [0, 3]");
+  if (!in(p.bow_rise_m, 0.0, 3.0)) bad("bow_rise_m outside [0, 3]");
+}
+
+void lattice_range(const RibGeometry& g, double h, std::array<std::int32_t, 3>& a,
+                   std::array<std::int32_t, 3>& b) {
+  for (int d = 0; d < 3; ++d) {
+    a[d] = static_cast<std::int32_t>(std::floor(g.lo[d] / h)) - 1;
+    b[d] = static_cast<std::int32_t>(std::ceil(g.hi[d] / h)) + 1;
+  }
+}
+
+// Visits every lattice cell whose centre is inside the RIB.
+template <class F>
+void for_each_cell(const RibGeometry& g, double h, F&& f) {
+  std::array<std::int32_t, 3> a{}, b{};
+  lattice_range(g, h, a, b);
+  for (std::int32_t i = a[0]; i <= b[0]; ++i)
+    for (std::int32_t j = a[1]; j <= b[1]; ++j)
+      for (std::int32_t k = a[2]; k <= b[2]; ++k) {
+        const Eigen::Vector3d q((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h);
+        const int r = g.region(q);
+        if (r >= 0) f(i, j, k, r);
+      }
+}
+
+}  // namespace
+
+int rib_region_at(const RibParams& p, const Eigen::Vector3d& p_B) {
+  return RibGeometry(p).region(p_B);
+}
+
+HullCubes build_rib(const RibParams& params, const VoxelSpec& voxel,
+                    std::vector<HullRegion> regions, std::vector<PointMass> point_masses,
+                    const Eigen::Vector3d& p_B_helix) {
+  check(params);
+  if (params.tube_region >= regions.size() || params.hull_region >= regions.size())
+    throw std::invalid_argument("rib: tube_region/hull_region index outside the region list");
+  const RibGeometry g(params);
+  auto count = [&](double h) {
+    std::size_t n = 0;
+    for_each_cell(g, h, [&](std::int32_t, std::int32_t, std::int32_t, int) { ++n; });
+    return n;
+  };
+  // Volume estimate for the sizing bracket: a coarse voxelisation.
+  const double hc = std::max(kMinCubeSize_m, std::min(0.1, params.beam_m / 20.0));
+  const double volume = static_cast<double>(count(hc)) * hc * hc * hc;
+  const double h = detail::choose_cube_size(voxel, volume, count);
+  std::vector<std::array<std::int32_t, 3>> ijk;
+  std::vector<std::uint8_t> reg;
+  for_each_cell(g, h, [&](std::int32_t i, std::int32_t j, std::int32_t k, int r) {
+    ijk.push_back({i, j, k});
+    reg.push_back(static_cast<std::uint8_t>(r));
+  });
+  return HullCubes::from_lattice(h, ijk, reg, std::move(regions), std::move(point_masses), p_B_helix);
+}
+
+}  // namespace wavecue::physics
