@@ -146,7 +146,7 @@ struct SeaState {
 /// HEIGHT AT A FIXED (x, y): p0 is found by a fixed number M (height_iterations, 0..4, default 2)
 ///   of fixed-point iterations p0 <- p - sum_i q_i A_i d_i cos(theta_i(p0)), starting at p0 = p.
 ///   The map's contraction factor is at most sum_i q_i A_i |k_i| <= Q < 1, so the horizontal
-///   error after M iterations is <= Q^(M+1) * sum_i q_i A_i. M = 0 is the plain non-displaced
+///   error after M iterations is <= Q^M * sum_i q_i A_i. M = 0 is the plain non-displaced
 ///   sum (exact for Q = 0). Then eta = sum_i A_i sin(theta_i(p0)).
 /// SLOPE at (x, y): g0 = sum_i A_i k_i cos(theta_i) (gradient wrt p0), J = dP/dp0 = I - sum_i q_i
 ///   A_i d_i k_i^T sin(theta_i); grad eta = J^-T g0 (exact for the converged p0).
