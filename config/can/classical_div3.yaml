@@ -1,0 +1,24 @@
+# One classical CAN bus at 1 Mbit/s with all six drives. 1 ms would need ~144 % and 2 ms
+# ~72 % (both refused), so SYNC every 3 ms (333 Hz) with the drives interpolating
+# (0x60C2 = 3 ms). Worst-case load ~48 %.
+name: classical_div3
+cycle_period_us: 3000
+ceiling_percent: 70
+tpdo_velocity: false
+heartbeat_producer_ms: 100
+heartbeat_consumer_ms: 300
+master_heartbeat_ms: 100
+drive_master_timeout_ms: 300
+master_node_id: 127
+tpdo_lost_cycles: 3
+sdo_timeout_ms: 100
+boot_timeout_ms: 3000
+home_offset_m: 0.55
+following_error_window_m: 0.005
+following_error_timeout_ms: 20
+node_ids: [1, 2, 3, 4, 5, 6]
+buses:
+  - name: can0
+    fd: false
+    nominal_bitrate_bps: 1000000
+    legs: [0, 1, 2, 3, 4, 5]

@@ -1,0 +1,187 @@
+// Layout loading and the bus-load calculator (see layout.hpp, busload.hpp).
+#include "wavecue/canopen/layout.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "wavecue/config/node.hpp"
+
+namespace wavecue::canopen {
+
+std::uint8_t Layout::tpdo_wire_len(const BusConfig& b) const noexcept {
+  const std::uint8_t n = tpdo_payload_len();
+  return b.fd ? fd_padded_len(n) : n;
+}
+
+namespace {
+
+LoadEntry entry(const std::string& what, std::uint32_t len, bool fd, bool brs, double per_s,
+                const BusConfig& b) {
+  LoadEntry e;
+  e.what = what;
+  e.len = len;
+  e.fd = fd;
+  e.brs = fd && brs;
+  e.frames_per_s = per_s;
+  e.bits = frame_bits(fd, e.brs, true, len);
+  e.time_us = frame_time_s(e.bits, b.nominal_bitrate_bps, b.data_bitrate_bps) * 1e6;
+  e.percent = e.time_us * 1e-6 * per_s * 100.0;
+  return e;
+}
+
+std::string fmt(double v, int prec = 1) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", prec, v);
+  return buf;
+}
+
+Layout parse(const config::Node& root) {
+  Layout l;
+  l.file = root.file();
+  l.name = root.text("name");
+  l.cycle_period_ns = root.integer("cycle_period_us", 250, 100'000) * kNsPerUs;
+  l.ceiling_percent = root.number_or("ceiling_percent", 70.0, 1.0, 100.0);
+  l.tpdo_velocity = root.boolean_or("tpdo_velocity", false);
+  l.heartbeat_producer_ms = static_cast<int>(root.integer_or("heartbeat_producer_ms", 100, 10, 10000));
+  l.heartbeat_consumer_ms = static_cast<int>(root.integer_or("heartbeat_consumer_ms", 300, 20, 30000));
+  l.master_heartbeat_ms = static_cast<int>(root.integer_or("master_heartbeat_ms", 100, 10, 10000));
+  l.drive_master_timeout_ms =
+      static_cast<int>(root.integer_or("drive_master_timeout_ms", 300, 20, 30000));
+  l.master_node_id = static_cast<std::uint8_t>(root.integer_or("master_node_id", 127, 1, 127));
+  l.tpdo_lost_cycles = static_cast<int>(root.integer_or("tpdo_lost_cycles", 3, 1, 1000));
+  l.sdo_timeout_ms = static_cast<int>(root.integer_or("sdo_timeout_ms", 100, 1, 10000));
+  l.boot_timeout_ms = static_cast<int>(root.integer_or("boot_timeout_ms", 3000, 100, 60000));
+  l.home_offset_m = root.number_or("home_offset_m", 0.0, 0.0, 5.0);
+  l.following_error_window_m = root.number_or("following_error_window_m", 0.005, 1e-5, 0.5);
+  l.following_error_timeout_ms =
+      static_cast<int>(root.integer_or("following_error_timeout_ms", 20, 1, 10000));
+  if (l.heartbeat_consumer_ms <= l.heartbeat_producer_ms)
+    root.fail("heartbeat_consumer_ms", "must be longer than heartbeat_producer_ms (" +
+                                           std::to_string(l.heartbeat_producer_ms) + ")");
+  if (l.drive_master_timeout_ms <= l.master_heartbeat_ms)
+    root.fail("drive_master_timeout_ms", "must be longer than master_heartbeat_ms (" +
+                                             std::to_string(l.master_heartbeat_ms) + ")");
+
+  const auto ids = root.numbers("node_ids", kLegCount, kLegCount, 1, 127);
+  std::set<int> seen_ids;
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    if (ids[i] != std::floor(ids[i])) root.fail("node_ids", "node ids must be whole numbers");
+    l.node_ids[i] = static_cast<std::uint8_t>(ids[i]);
+    if (!seen_ids.insert(l.node_ids[i]).second) root.fail("node_ids", "node ids must differ");
+    if (l.node_ids[i] == l.master_node_id)
+      root.fail("node_ids", "a drive cannot use master_node_id");
+  }
+
+  std::array<int, kLegCount> owner{};
+  owner.fill(-1);
+  const auto buses = root.items("buses", 1, kMaxBuses);
+  for (std::size_t bi = 0; bi < buses.size(); ++bi) {
+    const auto& bn = buses[bi];
+    BusConfig b;
+    b.name = bn.text("name");
+    b.fd = bn.boolean("fd");
+    b.brs = b.fd ? bn.boolean_or("brs", false) : false;
+    b.nominal_bitrate_bps = bn.number("nominal_bitrate_bps", 10e3, 1e6);
+    b.data_bitrate_bps =
+        b.fd ? bn.number_or("data_bitrate_bps", b.nominal_bitrate_bps, b.nominal_bitrate_bps, 10e6)
+             : b.nominal_bitrate_bps;
+    if (!b.fd && bn.has("data_bitrate_bps"))
+      bn.fail("data_bitrate_bps", "only an FD bus has a data bit rate");
+    if (!b.fd && bn.has("brs")) bn.fail("brs", "bit-rate switch needs fd: true");
+    const auto legs = bn.numbers("legs", 1, kLegCount, 0, kLegCount - 1);
+    for (double d : legs) {
+      const int leg = static_cast<int>(d);
+      if (d != leg) bn.fail("legs", "leg indices must be whole numbers 0..5");
+      if (owner[leg] >= 0) bn.fail("legs", "leg " + std::to_string(leg) + " is on two buses");
+      owner[leg] = static_cast<int>(bi);
+      b.legs.push_back(leg);
+    }
+    if (l.tpdo_velocity && !b.fd)
+      root.fail("tpdo_velocity", "the TPDO with velocity is 10 bytes: it needs an FD bus (bus " +
+                                     b.name + " is classical)");
+    l.buses.push_back(std::move(b));
+  }
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    if (owner[i] < 0) root.fail("buses", "leg " + std::to_string(i) + " is on no bus");
+    l.bus_of_leg[i] = static_cast<std::uint8_t>(owner[i]);
+  }
+  root.finish();
+  return l;
+}
+
+std::string load_problem(const Layout& l) {
+  for (const BusLoad& b : compute_load(l, l.cycle_period_ns)) {
+    if (b.average_percent > l.ceiling_percent)
+      return "bus " + b.bus + ": worst-case load " + fmt(b.average_percent) +
+             " % is above ceiling_percent = " + fmt(l.ceiling_percent) +
+             " % (run `wavecue busload --config " + l.file +
+             "` for the table; use a longer cycle, CAN FD or a second bus)";
+    const double period_us = static_cast<double>(l.cycle_period_ns) / 1e3;
+    if (b.cycle_time_us > period_us)
+      return "bus " + b.bus + ": SYNC and PDOs of one cycle take " + fmt(b.cycle_time_us) +
+             " us, longer than the " + fmt(period_us, 0) + " us period";
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<BusLoad> compute_load(const Layout& l, time_ns period_ns) {
+  std::vector<BusLoad> out;
+  const double cycle_hz = 1e9 / static_cast<double>(period_ns);
+  const double hb_hz = 1000.0 / l.heartbeat_producer_ms;
+  const double master_hb_hz = 1000.0 / l.master_heartbeat_ms;
+  for (const BusConfig& b : l.buses) {
+    BusLoad bl;
+    bl.bus = b.name;
+    const auto n = static_cast<double>(b.legs.size());
+    const std::string k = " x" + std::to_string(b.legs.size());
+    bl.entries.push_back(entry("SYNC", 0, false, false, cycle_hz, b));
+    bl.entries.push_back(entry("RPDO1" + k, kRpdoLen, b.fd, b.brs, cycle_hz * n, b));
+    bl.entries.push_back(entry("TPDO1" + k, l.tpdo_wire_len(b), b.fd, b.brs, cycle_hz * n, b));
+    bl.entries.push_back(entry("heartbeat" + k, 1, false, false, hb_hz * n, b));
+    bl.entries.push_back(entry("master heartbeat", 1, false, false, master_hb_hz, b));
+    double busy = 0, busy_nostuff = 0, cbl_bits = 0;
+    for (const LoadEntry& e : bl.entries) {
+      busy += e.time_us * 1e-6 * e.frames_per_s;
+      const FrameBits ns = frame_bits(e.fd, e.brs, false, e.len);
+      busy_nostuff += frame_time_s(ns, b.nominal_bitrate_bps, b.data_bitrate_bps) * e.frames_per_s;
+      if (e.fd) bl.canbusload_can_measure = false;
+      else cbl_bits += canbusload_bits(true, e.len) * e.frames_per_s;
+    }
+    bl.average_percent = busy * 100.0;
+    bl.average_percent_nostuff = busy_nostuff * 100.0;
+    bl.canbusload_bits_per_s = cbl_bits;
+    bl.cycle_time_us = bl.entries[0].time_us + n * (bl.entries[1].time_us + bl.entries[2].time_us);
+    const double peak_us = bl.cycle_time_us + n * bl.entries[3].time_us + bl.entries[4].time_us;
+    bl.peak_cycle_percent = peak_us * 1e3 / static_cast<double>(period_ns) * 100.0;
+    out.push_back(std::move(bl));
+  }
+  return out;
+}
+
+void check_load(const Layout& l) {
+  const std::string p = load_problem(l);
+  if (!p.empty())
+    throw config::ConfigError(l.file + ": cycle_period_us = " +
+                              std::to_string(l.cycle_period_ns / kNsPerUs) + ": " + p);
+}
+
+Layout load_layout_text(const std::string& text, const std::string& name) {
+  const auto root = config::Node::load_string(text, name);
+  Layout l = parse(root);
+  const std::string p = load_problem(l);
+  if (!p.empty()) root.fail("cycle_period_us", p);
+  return l;
+}
+
+Layout load_layout(const std::string& path) {
+  const auto root = config::Node::load_file(path);
+  Layout l = parse(root);
+  const std::string p = load_problem(l);
+  if (!p.empty()) root.fail("cycle_period_us", p);
+  return l;
+}
+
+}  // namespace wavecue::canopen

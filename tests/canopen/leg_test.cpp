@@ -1,0 +1,148 @@
+// The emulated leg alone: SDO server, actuator dynamics, watchdog.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "wavecue/drives/leg.hpp"
+
+using namespace wavecue;
+using namespace wavecue::canopen;
+using namespace wavecue::drives;
+
+namespace {
+struct One {
+  Leg leg{3, LegParams{}};
+  FrameList<64> out;
+  time_ns t = 0;
+  One() { leg.power_on(0); }
+  std::vector<Frame> take(time_ns dt = kNsPerMs) {
+    t += dt;
+    out.clear();
+    leg.step(t, out);
+    return {out.frames.begin(), out.frames.begin() + static_cast<long>(out.count)};
+  }
+  Sdo sdo(std::uint16_t index, std::uint8_t sub, std::uint8_t size, std::uint32_t v) {
+    leg.on_frame(make_sdo(3, Sdo{SdoType::kDownloadRequest, index, sub, size, v}), t);
+    const auto f = take();
+    EXPECT_EQ(f.size(), 1u);
+    return f.empty() ? Sdo{} : *parse_sdo(f[0], true);
+  }
+};
+}  // namespace
+
+TEST(Leg, BootsWithBootUpMessage) {
+  One o;
+  o.out.clear();
+  o.leg.step(0, o.out);
+  ASSERT_EQ(o.out.count, 1u);
+  EXPECT_EQ(o.out.frames[0].id, 0x703u);
+  EXPECT_EQ(o.out.frames[0].data[0], 0x00);
+  EXPECT_EQ(o.leg.nmt(), NmtState::kPreOperational);
+  EXPECT_EQ(o.leg.state(), DriveState::kSwitchOnDisabled);
+}
+
+TEST(Leg, SdoServerChecksWhatItIsGiven) {
+  One o;
+  o.take();
+  EXPECT_EQ(o.sdo(0x6060, 0, 1, 8).type, SdoType::kDownloadResponse);
+  EXPECT_EQ(o.sdo(0x6060, 0, 1, 1).value, kSdoAbortRange);     // profile position: no
+  EXPECT_EQ(o.sdo(0x6060, 0, 2, 8).value, kSdoAbortLength);    // wrong size
+  EXPECT_EQ(o.sdo(0x1234, 0, 1, 8).value, kSdoAbortNoObject);
+  EXPECT_EQ(o.sdo(0x6041, 0, 2, 0).value, kSdoAbortReadOnly);
+  // Mapping while the PDO is valid is refused (CiA 301).
+  EXPECT_EQ(o.sdo(0x1600, 0, 1, 0).value, kSdoAbortState);
+  EXPECT_EQ(o.sdo(0x1400, 1, 4, 0x80000203).type, SdoType::kDownloadResponse);
+  EXPECT_EQ(o.sdo(0x1600, 0, 1, 0).type, SdoType::kDownloadResponse);
+  EXPECT_EQ(o.sdo(0x1600, 1, 4, 0x60410010).value, 0x06040041u);  // not mappable in RPDO
+  EXPECT_EQ(o.sdo(0x1400, 1, 4, 0x00000204).value, kSdoAbortRange);  // another node's id
+  // Garbage SDO command byte: abort, nothing else changes.
+  Frame bad = make_sdo(3, Sdo{SdoType::kDownloadRequest, 0x6060, 0, 1, 1});
+  bad.data[0] = 0xE0;
+  o.leg.on_frame(bad, o.t);
+  const auto f = o.take();
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(parse_sdo(f[0], true)->value, kSdoAbortBadCommand);
+  EXPECT_EQ(o.leg.mode(), 8);
+}
+
+TEST(Leg, ActuatorRespectsSpeedAccelerationAndEndStops) {
+  LegParams p;
+  p.initial_stroke_m = 0.0;
+  Leg leg(1, p);
+  leg.power_on(0);
+  FrameList<64> out;
+  time_ns t = 0;
+  auto send = [&](const Frame& f) { leg.on_frame(f, t); };
+  auto sdo = [&](std::uint16_t i, std::uint8_t s, std::uint8_t n, std::uint32_t v) {
+    send(make_sdo(1, Sdo{SdoType::kDownloadRequest, i, s, n, v}));
+  };
+  sdo(0x6060, 0, 1, 8);
+  sdo(0x6065, 0, 4, 1'000'000);  // following window 1 m: this test is about saturation
+  send(make_nmt(NmtCommand::kStart, 0));
+  auto rpdo = [&](std::int32_t target, std::uint16_t cw) {
+    Frame f;
+    f.id = 0x201;
+    f.len = 6;
+    put_i32(&f.data[0], target);
+    put_u16(&f.data[4], cw);
+    send(f);
+    send(make_sync());
+  };
+  for (std::uint16_t cw : {kCwShutdown, kCwSwitchOn, kCwEnableOperation}) {
+    t += kNsPerMs;
+    rpdo(0, cw);
+    leg.step(t, out);
+  }
+  rpdo(0, kCwEnableOperation);
+  ASSERT_EQ(leg.state(), DriveState::kOperationEnabled);
+  // Command the far end stop and beyond: speed and acceleration stay within their limits.
+  double vmax = 0, amax = 0;
+  for (int k = 0; k < 3000; ++k) {
+    t += kNsPerMs;
+    rpdo(1'000'000, kCwEnableOperation);  // 1 m: beyond the 0.3 m stroke
+    out.clear();
+    leg.step(t, out);
+    vmax = std::max(vmax, std::abs(leg.velocity_m_s()));
+    amax = std::max(amax, std::abs(leg.acceleration_m_s2()));
+  }
+  EXPECT_LE(vmax, p.max_speed_m_s + 1e-9);
+  EXPECT_GT(vmax, 0.9 * p.max_speed_m_s);
+  EXPECT_LE(amax, p.max_accel_m_s2 + 1e-9);
+  EXPECT_LE(leg.stroke_m(), p.stroke_m);
+  EXPECT_NEAR(leg.stroke_m(), p.stroke_m - p.soft_limit_margin_m, 1e-4);  // software limit
+  EXPECT_TRUE(leg.statusword() & kSwInternalLimit);
+  EXPECT_EQ(leg.state(), DriveState::kOperationEnabled);  // the clamp is not a fault
+}
+
+TEST(Leg, JamGivesFollowingError) {
+  LegParams p;
+  p.initial_stroke_m = 0.02;
+  Leg leg(1, p);
+  leg.power_on(0);
+  FrameList<64> out;
+  time_ns t = 0;
+  leg.on_frame(make_sdo(1, Sdo{SdoType::kDownloadRequest, 0x6060, 0, 1, 8}), t);
+  leg.on_frame(make_nmt(NmtCommand::kStart, 1), t);
+  int k = 0;
+  for (; k < 2000; ++k) {
+    t += kNsPerMs;
+    Frame f;
+    f.id = 0x201;
+    f.len = 6;
+    const std::uint16_t cw = k == 0 ? kCwShutdown : k == 1 ? kCwSwitchOn : kCwEnableOperation;
+    put_i32(&f.data[0], 20'000 + 50 * k);  // 50 um per ms = 0.05 m/s
+    put_u16(&f.data[4], cw);
+    leg.on_frame(f, t);
+    leg.on_frame(make_sync(), t);
+    out.clear();
+    leg.step(t, out);
+    if (k == 100) leg.inject(Injection::kJam, t);
+    if (leg.state() == DriveState::kFault) break;
+  }
+  EXPECT_EQ(leg.state(), DriveState::kFault);
+  EXPECT_EQ(leg.last_emcy(), kEmcyFollowingError);
+  EXPECT_TRUE(leg.statusword() & kSwFollowingError);
+  // Window 5 mm at 0.05 m/s = 100 ms, plus the 20 ms timeout.
+  EXPECT_GT(k, 100 + 100);
+  EXPECT_LT(k, 100 + 140);
+}
