@@ -79,7 +79,7 @@ std::string open_error_message(OpenError e, const std::string& iface, int sys_er
       return "interface " + q + " is not a CAN interface; give a CAN device such as can0 or vcan0 (ip -details link show " + iface + ")";
     case OpenError::permission_denied:
       return "permission denied opening CAN interface " + q + err +
-             "; run with the rights to open PF_CAN raw sockets (root or CAP_NET_RAW, or lift the sandbox/seccomp policy that blocks AF_CAN)";
+             "; CAN_RAW needs no privilege, so a sandbox is refusing AF_CAN sockets: lift it (seccomp/container profile, systemd RestrictAddressFamilies=, SELinux/AppArmor policy) or run outside it";
     case OpenError::fd_not_supported:
       return "CAN interface " + q + " is not CAN FD capable (MTU 16) but CAN FD is required; enable it (ip link set " + iface +
              " mtu 72, or for a real controller: ip link set " + iface + " type can bitrate 1000000 dbitrate 5000000 fd on)";

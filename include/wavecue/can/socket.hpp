@@ -83,7 +83,7 @@ enum class OpenError : std::uint8_t {
   no_can_support,     // socket(PF_CAN) refused: kernel without CAN (modprobe can can-raw)
   no_such_interface,  // no interface of that name (ip link add dev vcan0 type vcan)
   not_can,            // the interface exists but is not a CAN device (e.g. lo, eth0)
-  permission_denied,  // EPERM/EACCES (needs CAP_NET_RAW? run as root or setcap)
+  permission_denied,  // EPERM/EACCES: CAN_RAW needs no privilege, so a sandbox/LSM refuses it
   fd_not_supported,   // FdMode::required but MTU is 16 (ip link set vcan0 mtu 72)
   interface_down,     // require_up and the interface is down (ip link set vcan0 up)
   bad_options,        // max_batch/event_capacity out of range, filter invalid

@@ -1,0 +1,10 @@
+# The vcan bench: run-in-bench.sh (no build step) and a tool that measures system-call and
+# CAN batch costs inside it (docs/hil_bench.md). Not a test.
+add_executable(wavecue_bench_syscalls syscall_cost.cpp)
+set_target_properties(wavecue_bench_syscalls PROPERTIES OUTPUT_NAME wavecue-bench-syscalls)
+target_link_libraries(wavecue_bench_syscalls PRIVATE wavecue_can wavecue_warnings)
+
+# The bench script itself, checked without CAN: bad usage and a failing/hanging command.
+add_test(NAME hil_bench_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selftest.sh)
+set_tests_properties(hil_bench_selftest PROPERTIES LABELS hil TIMEOUT 600
+  RESOURCE_LOCK vcan_bench WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
