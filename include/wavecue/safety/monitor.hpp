@@ -1,0 +1,72 @@
+#pragma once
+// Independent checker of the safety guarantee: it sees only what the layer EMITS (pose, legs,
+// state, drive command, span flag) and recomputes every figure from the samples themselves —
+// first, second and third differences at the cycle period, leg lengths against IK of the pose,
+// stroke, leg speed and acceleration, the workspace. It shares no state with the limiter, so a
+// bug in the limiter's bookkeeping cannot hide from it. Used by the property test, the fuzzer
+// and the certification battery (which reports its peaks against the limits).
+//
+// Spans: differences are measured within an enabled span (drive != disable). A span starts
+// from rest, as the limiter does (the samples before the first are taken equal to it). While
+// the drives are disabled the setpoints must stay frozen.
+//
+// Position box: Table 1 (SafetyConfig::axis) whenever the state is ENGAGED; otherwise the box
+// widened to contain the settled pose (the engage / park ramps leave Table 1 only along the
+// axes where the settled pose lies outside it).
+
+#include <array>
+#include <cstdint>
+
+#include "wavecue/kinematics/stewart.hpp"
+#include "wavecue/safety/safety_layer.hpp"
+
+namespace wavecue::safety {
+
+struct MonitorPeaks {
+  std::array<double, kDofCount> pos_abs{};     // largest |x| in ENGAGED (Table-1 box)
+  std::array<double, kDofCount> pos_min{}, pos_max{};  // over all checked cycles
+  std::array<double, kDofCount> vel{};         // largest |first difference| / T
+  std::array<double, kDofCount> acc{};         // largest |second difference| / T²
+  std::array<double, kDofCount> jerk{};        // largest |third difference| / T³
+  double leg_min = 1e300, leg_max = -1e300;    // over all legs, enabled cycles
+  double leg_speed = 0, leg_acc = 0;
+  double leg_ik_error = 0;                     // max |legs - IK(pose)|
+  double min_cone_margin_rad = 1e300, min_clearance_m = 1e300;
+};
+
+class SetpointMonitor {
+ public:
+  /// check_workspace: also run Stewart::check() each cycle (cones, clearance; slower).
+  SetpointMonitor(const SafetyConfig& cfg, const kinematics::Stewart& kin, bool check_workspace);
+
+  /// Consumes one cycle's output. Returns false if it violates any limit (the first violation
+  /// is kept in what()).
+  bool observe(const SafetyOutput& out) noexcept;
+
+  std::uint64_t cycles() const noexcept { return cycles_; }
+  std::uint64_t violations() const noexcept { return violations_; }
+  const char* first_violation() const noexcept { return first_what_; }
+  std::uint64_t first_violation_cycle() const noexcept { return first_cycle_; }
+  double first_violation_value() const noexcept { return first_value_; }
+  const MonitorPeaks& peaks() const noexcept { return peaks_; }
+
+ private:
+  void violate(const char* what, double value) noexcept;
+
+  SafetyConfig cfg_;
+  const kinematics::Stewart& kin_;
+  bool check_ws_;
+  double T_;
+  std::array<double, kDofCount> ext_lo_{}, ext_hi_{};
+  bool in_span_ = false;
+  std::array<std::array<double, kDofCount>, 3> x_{};  // x_{k-1}, x_{k-2}, x_{k-3}
+  std::array<LegLengths, 2> l_{};
+  LegLengths frozen_{};
+  bool have_frozen_ = false;
+  std::uint64_t cycles_ = 0, violations_ = 0, first_cycle_ = 0;
+  const char* first_what_ = "";
+  double first_value_ = 0;
+  MonitorPeaks peaks_{};
+};
+
+}  // namespace wavecue::safety

@@ -1,0 +1,111 @@
+// Independent re-measurement of the emitted setpoints (monitor.hpp).
+#include "wavecue/safety/monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wavecue::safety {
+
+namespace {
+constexpr double kRel = 1e-9;  // relative tolerance for floating-point rounding of differences
+}
+
+SetpointMonitor::SetpointMonitor(const SafetyConfig& cfg, const kinematics::Stewart& kin,
+                                 bool check_workspace)
+    : cfg_(cfg), kin_(kin), check_ws_(check_workspace), T_(to_seconds(cfg.period_ns)) {
+  const auto s = cfg_.settled.as_array();
+  for (int i = 0; i < kDofCount; ++i) {
+    ext_lo_[i] = std::min(cfg_.axis[i].x_lo, s[i]);
+    ext_hi_[i] = std::max(cfg_.axis[i].x_hi, s[i]);
+    peaks_.pos_min[i] = 1e300;
+    peaks_.pos_max[i] = -1e300;
+  }
+}
+
+void SetpointMonitor::violate(const char* what, double value) noexcept {
+  if (violations_ == 0) {
+    first_what_ = what;
+    first_cycle_ = cycles_;
+    first_value_ = value;
+  }
+  ++violations_;
+}
+
+bool SetpointMonitor::observe(const SafetyOutput& out) noexcept {
+  ++cycles_;
+  const std::uint64_t before = violations_;
+  if (out.drive == DriveCommand::kDisable) {
+    in_span_ = false;
+    if (have_frozen_) {
+      for (int i = 0; i < kLegCount; ++i)
+        if (out.legs_m[i] != frozen_[i]) violate("setpoint changed while drives disabled", out.legs_m[i]);
+    }
+    frozen_ = out.legs_m;
+    have_frozen_ = true;
+    return violations_ == before;
+  }
+  have_frozen_ = false;
+  const auto x = out.pose.as_array();
+  if (!in_span_ || out.span_start) {
+    x_ = {x, x, x};
+    l_ = {out.legs_m, out.legs_m};
+    in_span_ = true;
+  }
+  const bool engaged = out.state == SafetyState::kEngaged;
+  for (int i = 0; i < kDofCount; ++i) {
+    const AxisLimits& L = cfg_.axis[i];
+    const double lo = engaged ? L.x_lo : ext_lo_[i], hi = engaged ? L.x_hi : ext_hi_[i];
+    const double tol_x = kRel * (hi - lo);
+    if (!std::isfinite(x[i])) violate("pose not finite", x[i]);
+    if (x[i] < lo - tol_x || x[i] > hi + tol_x) violate("pose outside the box", x[i]);
+    peaks_.pos_min[i] = std::min(peaks_.pos_min[i], x[i]);
+    peaks_.pos_max[i] = std::max(peaks_.pos_max[i], x[i]);
+    if (engaged) peaks_.pos_abs[i] = std::max(peaks_.pos_abs[i], std::fabs(x[i]));
+    const double v = (x[i] - x_[0][i]) / T_;
+    const double v1 = (x_[0][i] - x_[1][i]) / T_;
+    const double v2 = (x_[1][i] - x_[2][i]) / T_;
+    const double a = (v - v1) / T_;
+    const double a1 = (v1 - v2) / T_;
+    const double j = (a - a1) / T_;
+    peaks_.vel[i] = std::max(peaks_.vel[i], std::fabs(v));
+    peaks_.acc[i] = std::max(peaks_.acc[i], std::fabs(a));
+    peaks_.jerk[i] = std::max(peaks_.jerk[i], std::fabs(j));
+    // Rounding of a difference of values ~|x| is ~|x|·1e-16/T^k; allow that plus kRel.
+    const double ex = 4e-16 * (1.0 + std::fabs(x[i]));
+    if (std::fabs(v) > L.v_max * (1 + kRel) + ex / T_) violate("velocity above limit", v);
+    if (std::fabs(a) > L.a_max * (1 + kRel) + 2 * ex / (T_ * T_)) violate("acceleration above limit", a);
+    if (std::fabs(j) > L.j_max * (1 + kRel) + 4 * ex / (T_ * T_ * T_)) violate("jerk above limit", j);
+  }
+  x_[2] = x_[1];
+  x_[1] = x_[0];
+  x_[0] = x;
+  // Leg space.
+  const LegLengths ik = kin_.inverse(out.pose);
+  for (int i = 0; i < kLegCount; ++i) {
+    const double l = out.legs_m[i];
+    if (!std::isfinite(l)) violate("leg not finite", l);
+    peaks_.leg_ik_error = std::max(peaks_.leg_ik_error, std::fabs(l - ik[i]));
+    if (std::fabs(l - ik[i]) > 1e-9) violate("legs do not match IK of the pose", l - ik[i]);
+    peaks_.leg_min = std::min(peaks_.leg_min, l);
+    peaks_.leg_max = std::max(peaks_.leg_max, l);
+    if (l < cfg_.leg_lo_m - 1e-12 || l > cfg_.leg_hi_m + 1e-12) violate("leg outside stroke (with margin)", l);
+    const double u = (l - l_[0][i]) / T_;
+    const double u1 = (l_[0][i] - l_[1][i]) / T_;
+    const double acc = (u - u1) / T_;
+    peaks_.leg_speed = std::max(peaks_.leg_speed, std::fabs(u));
+    peaks_.leg_acc = std::max(peaks_.leg_acc, std::fabs(acc));
+    if (std::fabs(u) > cfg_.leg_speed_max_m_s * (1 + kRel) + 1e-12) violate("leg speed above limit", u);
+    if (std::fabs(acc) > cfg_.leg_accel_max_m_s2 * (1 + kRel) + 1e-8) violate("leg acceleration above limit", acc);
+  }
+  l_[1] = l_[0];
+  l_[0] = out.legs_m;
+  if (check_ws_) {
+    const kinematics::WorkspaceCheck w = kin_.check(out.pose);
+    peaks_.min_cone_margin_rad = std::min(peaks_.min_cone_margin_rad, w.min_cone_margin_rad);
+    peaks_.min_clearance_m = std::min(peaks_.min_clearance_m, w.min_clearance_m);
+    if (cfg_.check_workspace && (!w.cones_ok || !w.clearance_ok)) violate("workspace (cones / clearance)", w.min_cone_margin_rad);
+  }
+  return violations_ == before;
+}
+
+}  // namespace wavecue::safety

@@ -1,0 +1,355 @@
+// Safety layer: every state transition, every watchdog with its reaction, e-stop from every
+// state, refused commands, reset refused while the cause persists, zero allocations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "alloc_counter.hpp"
+#include "rig.hpp"
+
+using namespace wavecue;
+using namespace wavecue::safety;
+using wavecue::safety::test::Rig;
+
+namespace {
+bool legs_near(const LegLengths& a, const LegLengths& b, double tol) {
+  for (int i = 0; i < kLegCount; ++i)
+    if (std::fabs(a[i] - b[i]) > tol) return false;
+  return true;
+}
+// Runs until `pred` or `max` cycles; returns cycles taken (max if never).
+template <class P>
+int run_until(Rig& r, P pred, int max, bool new_cue = true) {
+  for (int i = 0; i < max; ++i) {
+    r.step(new_cue);
+    if (pred()) return i + 1;
+  }
+  return max;
+}
+}  // namespace
+
+TEST(SafetyStates, OffWithoutFeedbackStaysOffAndDisabled) {
+  Rig r;
+  r.in.have_feedback = false;
+  r.ideal_feedback = false;
+  r.run(50);
+  EXPECT_EQ(r.layer->state(), SafetyState::kOff);
+  EXPECT_EQ(r.layer->output().drive, DriveCommand::kDisable);
+  EXPECT_EQ(r.layer->output().latched_faults, 0u);
+}
+
+TEST(SafetyStates, OffStaysOffWhenPlatformNotSettled) {
+  Rig r;
+  r.ideal_feedback = false;
+  r.in.leg_actual_m = r.kin.inverse(PlatformPose{});  // at home, not parked
+  r.run(10);
+  EXPECT_EQ(r.layer->state(), SafetyState::kOff);
+}
+
+TEST(SafetyStates, PowerOnEngageFollowParkSettle) {
+  Rig r;
+  r.step();
+  EXPECT_EQ(r.layer->state(), SafetyState::kSettled);
+  EXPECT_EQ(r.layer->output().drive, DriveCommand::kHold);
+  EXPECT_TRUE(r.layer->output().span_start);
+  ASSERT_TRUE(r.cmd(OperatorCommand::kEngage));
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaging);
+  r.step();
+  EXPECT_EQ(r.layer->output().drive, DriveCommand::kEnable);
+  const int n = run_until(r, [&] { return r.layer->state() == SafetyState::kEngaged; }, 20000);
+  ASSERT_LT(n, 20000);
+  const PlatformPose p = r.layer->output().pose;
+  EXPECT_NEAR(p.z_m, 0.0, 1e-5);
+  // A feasible cue passes through unchanged (dead-beat): 0.05 rad pitch at 0.3 Hz.
+  double worst = 0;
+  for (int k = 1; k <= 3000; ++k) {
+    const double t = k * 1e-3;
+    r.in.cue = PlatformPose{};
+    r.in.cue.pitch_rad = 0.05 * (1.0 - std::cos(2 * M_PI * 0.3 * t));
+    r.step();
+    if (k > 10) worst = std::max(worst, std::fabs(r.layer->output().pose.pitch_rad - r.in.cue.pitch_rad));
+  }
+  EXPECT_LT(worst, 1e-9);
+  ASSERT_TRUE(r.cmd(OperatorCommand::kPark));
+  EXPECT_EQ(r.layer->state(), SafetyState::kParking);
+  const int m = run_until(r, [&] { return r.layer->state() == SafetyState::kSettled; }, 20000);
+  ASSERT_LT(m, 20000);
+  EXPECT_TRUE(legs_near(r.layer->output().legs_m, r.kin.inverse(r.pf.settled_pose), 1e-6));
+  EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
+}
+
+TEST(SafetyStates, HugeStepAndNaNCueAreShapedNotPassed) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.in.cue = PlatformPose{1e9, -1e9, 1e9, 100, -100, 1e300};
+  r.run(500);
+  const PlatformPose p = r.layer->output().pose;
+  EXPECT_NEAR(p.x_m, 0.085, 1e-4);
+  EXPECT_NEAR(p.y_m, -0.085, 1e-4);
+  EXPECT_NEAR(p.yaw_rad, deg_to_rad(30), 1e-3);
+  r.in.cue.x_m = std::nan("");
+  r.run(10);  // held: stays where it was, no fault yet (10 < stale_cycles)
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);
+  EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
+  EXPECT_GT(r.layer->counters().shaped_cycles, 0u);
+  EXPECT_GT(r.layer->counters().invalid_cues, 0u);
+}
+
+TEST(SafetyStates, RefusedCommandsChangeNothing) {
+  Rig r;
+  const char* why = nullptr;
+  EXPECT_FALSE(r.cmd(OperatorCommand::kEngage, &why));  // OFF
+  EXPECT_NE(why, nullptr);
+  EXPECT_EQ(r.layer->state(), SafetyState::kOff);
+  EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));
+  EXPECT_EQ(r.layer->state(), SafetyState::kOff);
+  r.step();
+  ASSERT_EQ(r.layer->state(), SafetyState::kSettled);
+  EXPECT_FALSE(r.cmd(OperatorCommand::kPark, &why));
+  EXPECT_STREQ(why, "park: already settled");
+  EXPECT_EQ(r.layer->state(), SafetyState::kSettled);
+  ASSERT_TRUE(r.engage());
+  EXPECT_FALSE(r.cmd(OperatorCommand::kEngage, &why));
+  EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);
+  EXPECT_EQ(r.layer->counters().refused_commands, 5u);
+}
+
+TEST(SafetyStates, EstopFromEveryState) {
+  for (int s = 0; s <= static_cast<int>(SafetyState::kEstop); ++s) {
+    Rig r;
+    const auto target = static_cast<SafetyState>(s);
+    switch (target) {
+      case SafetyState::kOff: break;
+      case SafetyState::kSettled: r.step(); break;
+      case SafetyState::kEngaging: r.step(); r.cmd(OperatorCommand::kEngage); r.run(300); break;
+      case SafetyState::kEngaged: ASSERT_TRUE(r.engage()); break;
+      case SafetyState::kParking:
+        ASSERT_TRUE(r.engage());
+        r.in.cue.roll_rad = 0.3;
+        r.run(300);
+        r.cmd(OperatorCommand::kPark);
+        r.run(5);
+        break;
+      case SafetyState::kFault:
+        ASSERT_TRUE(r.engage());
+        break;
+      case SafetyState::kEstop: r.step(); r.cmd(OperatorCommand::kEstop); break;
+    }
+    if (target == SafetyState::kFault) {
+      r.in.cue.roll_rad = 0.3;
+      r.run(200);
+      r.run(30, false);  // stale -> FAULT
+    }
+    ASSERT_EQ(r.layer->state(), target) << to_string(target);
+    r.in.cue.roll_rad = 0.4;  // keep a cue coming
+    ASSERT_TRUE(r.cmd(OperatorCommand::kEstop)) << to_string(target);
+    EXPECT_EQ(r.layer->state(), SafetyState::kEstop);
+    const int n = run_until(r, [&] { return r.layer->output().drive == DriveCommand::kDisable; }, 5000);
+    EXPECT_LT(n, 5000) << to_string(target);
+    r.run(10);
+    EXPECT_EQ(r.layer->state(), SafetyState::kEstop);
+    EXPECT_EQ(r.layer->output().drive, DriveCommand::kDisable);
+    EXPECT_TRUE(r.monitor_ok) << to_string(target) << ": " << r.monitor.first_violation();
+    // Hardware chain open: reset refused; closed: reset -> OFF.
+    r.in.estop_input = true;
+    r.step();
+    const char* why = nullptr;
+    EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));
+    EXPECT_EQ(r.layer->state(), SafetyState::kEstop);
+    r.in.estop_input = false;
+    r.step();
+    EXPECT_TRUE(r.cmd(OperatorCommand::kReset, &why)) << (why ? why : "");
+    EXPECT_EQ(r.layer->state(), SafetyState::kOff);
+  }
+}
+
+// ---- Watchdogs -----------------------------------------------------------------------------
+
+TEST(SafetyWatchdogs, StaleInputStopsParksAndResetNeedsFreshCues) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.in.cue = PlatformPose{0.05, 0, 0, 0.2, 0, 0};
+  r.run(400);
+  const time_ns t0 = r.in.now;
+  r.run(r.cfg.stale_cycles - 1, false);
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);
+  r.step(false);
+  ASSERT_EQ(r.layer->state(), SafetyState::kFault);
+  const auto& f = r.layer->output().faults[static_cast<int>(Fault::kStaleInput)];
+  EXPECT_TRUE(f.latched);
+  EXPECT_EQ(f.time, t0 + r.cfg.stale_cycles * r.cfg.period_ns);
+  EXPECT_EQ(r.layer->output().worst_fault, Fault::kStaleInput);
+  EXPECT_TRUE(r.layer->output().stopping);
+  // Controlled stop, then park; drives hold at the end.
+  const int n = run_until(r, [&] { return r.layer->output().drive == DriveCommand::kHold; }, 20000, false);
+  ASSERT_LT(n, 20000);
+  EXPECT_TRUE(legs_near(r.layer->output().legs_m, r.kin.inverse(r.pf.settled_pose), 1e-6));
+  const char* why = nullptr;
+  EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));  // still no cue
+  EXPECT_STREQ(why, "reset: the cause of a latched fault is still present");
+  EXPECT_EQ(r.layer->state(), SafetyState::kFault);
+  r.run(5);  // cues again
+  EXPECT_TRUE(r.cmd(OperatorCommand::kReset, &why));
+  EXPECT_EQ(r.layer->state(), SafetyState::kSettled);
+  EXPECT_EQ(r.layer->output().latched_faults, 0u);
+  EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
+}
+
+TEST(SafetyWatchdogs, NaNBurstCountsAsStale) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.in.cue.roll_rad = std::numeric_limits<double>::infinity();
+  r.run(r.cfg.stale_cycles);
+  EXPECT_EQ(r.layer->state(), SafetyState::kFault);
+  EXPECT_TRUE(r.layer->output().latched_faults & fault_bit(Fault::kStaleInput));
+}
+
+TEST(SafetyWatchdogs, OverrunBurstAndLateCycles) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.in.overrun = true;
+  r.run(r.cfg.overrun_max);
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);  // exactly at the limit: tolerated
+  r.step();
+  ASSERT_EQ(r.layer->state(), SafetyState::kFault);
+  EXPECT_TRUE(r.layer->output().latched_faults & fault_bit(Fault::kOverrun));
+  r.in.overrun = false;
+  run_until(r, [&] { return r.layer->output().drive == DriveCommand::kHold; }, 20000);
+  const char* why = nullptr;
+  // The window still holds the burst unless a full window has passed since.
+  if (r.layer->output().overruns_in_window > static_cast<std::uint32_t>(r.cfg.overrun_max)) {
+    EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));
+  }
+  r.run(r.cfg.overrun_window_cycles);
+  EXPECT_TRUE(r.cmd(OperatorCommand::kReset, &why)) << why;
+
+  // Late cycles (the clock says 2 T passed) count as overruns too.
+  Rig q;
+  ASSERT_TRUE(q.engage());
+  for (int i = 0; i <= q.cfg.overrun_max; ++i) {
+    q.in.now += q.cfg.period_ns;  // one extra period each cycle
+    q.step();
+  }
+  EXPECT_TRUE(q.layer->output().latched_faults & fault_bit(Fault::kOverrun));
+}
+
+TEST(SafetyWatchdogs, FeedbackLostQuickStopsThenDisables) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.in.cue.pitch_rad = 0.3;
+  r.run(200);
+  r.ideal_feedback = false;
+  r.in.have_feedback = false;
+  r.run(r.cfg.feedback_lost_cycles - 1);
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);
+  r.step();
+  ASSERT_EQ(r.layer->state(), SafetyState::kFault);
+  EXPECT_EQ(r.layer->output().worst_fault, Fault::kFeedbackLost);
+  EXPECT_EQ(r.layer->output().drive, DriveCommand::kQuickStop);
+  const int n = run_until(r, [&] { return r.layer->output().drive == DriveCommand::kDisable; }, 5000);
+  EXPECT_LT(n, 5000);
+  const char* why = nullptr;
+  EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));
+  r.in.have_feedback = true;
+  r.in.leg_actual_m = r.layer->output().legs_m;
+  r.step();
+  EXPECT_TRUE(r.cmd(OperatorCommand::kReset, &why)) << why;
+  EXPECT_EQ(r.layer->state(), SafetyState::kOff);
+  // OFF + park: parks from where FK says the platform is.
+  EXPECT_TRUE(r.cmd(OperatorCommand::kPark, &why)) << why;
+  EXPECT_EQ(r.layer->state(), SafetyState::kParking);
+  r.ideal_feedback = true;
+  const int m = run_until(r, [&] { return r.layer->state() == SafetyState::kSettled; }, 20000);
+  EXPECT_LT(m, 20000);
+  EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
+}
+
+TEST(SafetyWatchdogs, FollowingErrorOnOneLeg) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.ideal_feedback = false;
+  const LegLengths good = r.layer->output().legs_m;
+  r.in.leg_actual_m = good;
+  r.in.leg_actual_m[3] += 0.02;  // leg 3 stuck 20 mm off
+  r.run(r.cfg.following_error_cycles - 1);
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);
+  r.step();
+  ASSERT_EQ(r.layer->state(), SafetyState::kFault);
+  const auto& f = r.layer->output().faults[static_cast<int>(Fault::kFollowingError)];
+  EXPECT_TRUE(f.latched);
+  EXPECT_EQ(f.detail, 1u << 3);
+  EXPECT_EQ(reaction_of(Fault::kFollowingError), Reaction::kStopDisable);
+  const int n = run_until(r, [&] { return r.layer->output().drive == DriveCommand::kDisable; }, 5000);
+  EXPECT_LT(n, 5000);
+  const char* why = nullptr;
+  EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));  // leg still off
+  r.in.leg_actual_m = r.layer->output().legs_m;
+  r.step();
+  EXPECT_TRUE(r.cmd(OperatorCommand::kReset, &why)) << why;
+}
+
+TEST(SafetyWatchdogs, ForwardKinematicsDisagreeing) {
+  Rig r;
+  r.cfg.following_error_m = 0.05;  // isolate the FK watchdog
+  r.layer = std::make_unique<SafetyLayer>(r.cfg, r.kin);
+  ASSERT_TRUE(r.engage());
+  r.ideal_feedback = false;
+  PlatformPose off = r.layer->output().pose;
+  off.x_m += 0.02;  // the platform is 20 mm away from where it was told to be
+  r.in.leg_actual_m = r.kin.inverse(off);
+  const int n = run_until(r, [&] { return r.layer->state() == SafetyState::kFault; },
+                          r.cfg.fk_every_cycles * (r.cfg.fk_mismatch_checks + 1) + 1);
+  ASSERT_EQ(r.layer->state(), SafetyState::kFault) << n;
+  EXPECT_EQ(r.layer->output().worst_fault, Fault::kFkMismatch);
+  EXPECT_GE(n, r.cfg.fk_every_cycles * (r.cfg.fk_mismatch_checks - 1));
+  EXPECT_GT(r.layer->counters().fk_checks, 0u);
+}
+
+TEST(SafetyWatchdogs, DriveFaultQuickStopAndSeverityOrder) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.run(r.cfg.stale_cycles, false);  // stale first (least severe)
+  ASSERT_EQ(r.layer->output().worst_fault, Fault::kStaleInput);
+  r.in.drive_fault_mask = 1u << 5;
+  r.step();
+  EXPECT_EQ(r.layer->output().worst_fault, Fault::kDriveFault);  // escalated
+  EXPECT_EQ(r.layer->output().drive, DriveCommand::kQuickStop);
+  EXPECT_EQ(r.layer->output().faults[static_cast<int>(Fault::kDriveFault)].detail, 1u << 5);
+  EXPECT_LT(static_cast<int>(Fault::kStaleInput), static_cast<int>(Fault::kDriveFault));
+  run_until(r, [&] { return r.layer->output().drive == DriveCommand::kDisable; }, 5000);
+  const char* why = nullptr;
+  EXPECT_FALSE(r.cmd(OperatorCommand::kReset, &why));
+  r.in.drive_fault_mask = 0;
+  r.run(3);
+  EXPECT_TRUE(r.cmd(OperatorCommand::kReset, &why)) << why;
+  EXPECT_EQ(r.layer->state(), SafetyState::kOff);
+}
+
+TEST(SafetyWatchdogs, ClockGoingBackwardsIsInternalFault) {
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.in.now -= 5 * r.cfg.period_ns;
+  r.step();
+  EXPECT_TRUE(r.layer->output().latched_faults & fault_bit(Fault::kInternal));
+  EXPECT_EQ(r.layer->output().drive, DriveCommand::kQuickStop);
+}
+
+TEST(SafetyLayer, CycleAllocatesNothing) {
+  Rig r;
+  r.run(3);
+  wavecue::test::AllocationCounter c;
+  ASSERT_TRUE(r.cmd(OperatorCommand::kEngage));
+  for (int k = 0; k < 20000; ++k) {
+    r.in.cue.roll_rad = (k / 500) % 2 ? 0.5 : -0.5;
+    r.in.cue.z_m = std::sin(k * 0.01) * 0.2;
+    if (k == 12000) r.in.cue.x_m = std::nan("");
+    r.step(k < 15000);
+  }
+  const char* why = nullptr;
+  r.layer->command(OperatorCommand::kReset, r.in.now, &why);
+  r.layer->command(OperatorCommand::kEstop, r.in.now, &why);
+  r.run(2000);
+  EXPECT_EQ(c.allocations(), 0u);
+  EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
+}

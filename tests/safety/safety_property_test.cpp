@@ -1,0 +1,102 @@
+// Property test: 10^6 cycles (4 seeds x 250,000) of hostile input and random operator commands,
+// drive faults, feedback dropouts, overrun bursts and clock jitter. Every emitted cycle is
+// re-measured by the independent SetpointMonitor (pose box, velocity, acceleration and jerk as
+// differences of the emitted samples, legs = IK(pose), stroke with margin, leg speed and
+// acceleration, workspace); any violation fails the test with the cycle and the value.
+#include <gtest/gtest.h>
+
+#include "hostile.hpp"
+#include "rig.hpp"
+
+using namespace wavecue;
+using namespace wavecue::safety;
+
+namespace {
+
+struct Tally {
+  std::uint64_t engaged = 0, faults = 0, estops = 0;
+};
+
+void hostile_run(std::uint64_t seed, int cycles, Tally& tally) {
+  test::Rig r;
+  test::Hostile h(seed);
+  std::int64_t fault_left = 0, fb_left = 0, ovr_left = 0;
+  for (std::int64_t k = 0; k < cycles; ++k) {
+    const bool bump = h.cue(r.in, k);
+    // Disturbances, each in bursts.
+    if (fault_left > 0 && --fault_left == 0) r.in.drive_fault_mask = 0;
+    if (h.pick(20000) == 0) {
+      r.in.drive_fault_mask = 1u << h.pick(6);
+      fault_left = 1 + h.pick(300);
+    }
+    if (fb_left > 0 && --fb_left == 0) r.ideal_feedback = true, r.in.have_feedback = true;
+    if (h.pick(10000) == 0) {
+      r.ideal_feedback = false;
+      r.in.have_feedback = h.pick(2) == 0;
+      fb_left = 1 + h.pick(50);
+    }
+    if (ovr_left > 0 && --ovr_left == 0) r.in.overrun = false;
+    if (h.pick(5000) == 0) {
+      r.in.overrun = true;
+      ovr_left = 1 + h.pick(60);
+    }
+    r.in.estop_input = h.pick(50000) == 0 ? !r.in.estop_input : r.in.estop_input;
+    if (h.pick(3000) == 0) r.in.now += r.cfg.period_ns * h.pick(5);  // late cycle
+    const int c = h.command();
+    if (c >= 0) r.cmd(static_cast<OperatorCommand>(c));
+    // Keep the platform busy: engage whenever it is settled.
+    if (r.layer->state() == SafetyState::kSettled && h.pick(50) == 0) r.cmd(OperatorCommand::kEngage);
+    if (r.layer->state() == SafetyState::kOff && h.pick(200) == 0) r.cmd(OperatorCommand::kPark);
+    if ((r.layer->state() == SafetyState::kFault || r.layer->state() == SafetyState::kEstop) &&
+        h.pick(100) == 0) {
+      r.in.estop_input = false;
+      r.cmd(OperatorCommand::kReset);
+    }
+    r.step(bump);
+    const SafetyState s = r.layer->state();
+    tally.engaged += s == SafetyState::kEngaged;
+    tally.faults += s == SafetyState::kFault;
+    tally.estops += s == SafetyState::kEstop;
+    if (!r.monitor_ok) break;
+  }
+  EXPECT_EQ(r.monitor.violations(), 0u)
+      << "seed " << seed << ": first violation at cycle " << r.monitor.first_violation_cycle()
+      << ": " << r.monitor.first_violation() << " (" << r.monitor.first_violation_value() << ")";
+  EXPECT_EQ(r.layer->counters().limiter_conflicts, 0u);
+  const auto& p = r.monitor.peaks();
+  std::printf("seed %llu: %llu cycles, engaged %llu, fault %llu, estop %llu | shaped %llu, "
+              "leg-scaled %llu, leg fallback failures %llu | peak acc roll %.1f deg/s2, heave "
+              "%.3f m/s2, leg speed %.3f m/s, leg acc %.2f m/s2, legs [%.4f, %.4f]\n",
+              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(r.monitor.cycles()),
+              static_cast<unsigned long long>(tally.engaged), static_cast<unsigned long long>(tally.faults),
+              static_cast<unsigned long long>(tally.estops),
+              static_cast<unsigned long long>(r.layer->counters().shaped_cycles),
+              static_cast<unsigned long long>(r.layer->counters().leg_scaled_cycles),
+              static_cast<unsigned long long>(r.layer->counters().leg_fallback_failures),
+              rad_to_deg(p.acc[3]), p.acc[2], p.leg_speed, p.leg_acc, p.leg_min, p.leg_max);
+}
+
+}  // namespace
+
+// The platform must actually spend most of the run engaged under hostile cues, or the test
+// proves little: assert that too.
+TEST(SafetyProperty, Hostile250kSeed1) {
+  Tally t;
+  hostile_run(1, 250000, t);
+  EXPECT_GT(t.engaged, 50000u);
+}
+TEST(SafetyProperty, Hostile250kSeed2) {
+  Tally t;
+  hostile_run(2, 250000, t);
+  EXPECT_GT(t.engaged, 50000u);
+}
+TEST(SafetyProperty, Hostile250kSeed3) {
+  Tally t;
+  hostile_run(3, 250000, t);
+  EXPECT_GT(t.engaged, 50000u);
+}
+TEST(SafetyProperty, Hostile250kSeed4) {
+  Tally t;
+  hostile_run(4, 250000, t);
+  EXPECT_GT(t.engaged, 50000u);
+}
