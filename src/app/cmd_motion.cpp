@@ -1,5 +1,6 @@
 // `wavecue platform | ik | fk`: the Stewart platform's geometry, inverse and forward
 // kinematics on the command line. JSON on stdout, SI units except angles in degrees.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -110,6 +111,7 @@ struct Opts {
   std::string pose;
   std::string legs;
   std::string guess;
+  int steps = 41;
 };
 Opts g_opts;
 
@@ -198,6 +200,79 @@ void run_fk() {
   std::cout << out.dump(2) << "\n";
 }
 
+// Workspace study of the Table 1 box: the 64 corners, the largest reachable fraction of each
+// corner direction, and 2-D grids for every pair of DoFs (others at zero).
+void run_workspace() {
+  const kin::PlatformConfig c = load();
+  const kin::Stewart st(c);
+  const auto& L = c.limits.displacement;
+  const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  auto scaled = [&](const std::array<double, 6>& dir, double s) {
+    std::array<double, 6> a{};
+    for (int d = 0; d < 6; ++d) a[d] = s * dir[d] * L[d];
+    return PlatformPose::from_array(a);
+  };
+  auto why = [](const kin::WorkspaceCheck& w) {
+    json j = json::array();
+    if (!w.stroke_ok) j.push_back("stroke");
+    if (!w.cones_ok) j.push_back("cones");
+    if (!w.clearance_ok) j.push_back("clearance");
+    if (!w.condition_ok) j.push_back("condition");
+    return j;
+  };
+  json corners = json::array();
+  int n_reach = 0;
+  double worst_scale = 1.0;
+  for (int m = 0; m < 64; ++m) {
+    std::array<double, 6> dir{};
+    for (int d = 0; d < 6; ++d) dir[d] = (m >> d) & 1 ? 1.0 : -1.0;
+    const kin::WorkspaceCheck w = st.check(scaled(dir, 1.0));
+    // Largest s in [0, 1] with s * corner reachable (bisection; home is reachable).
+    double lo = 0.0, hi = 1.0;
+    if (w.reachable) lo = 1.0;
+    for (int it = 0; it < 40 && hi - lo > 1e-6; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (st.check(scaled(dir, mid)).reachable ? lo : hi) = mid;
+    }
+    n_reach += w.reachable ? 1 : 0;
+    worst_scale = std::min(worst_scale, lo);
+    corners.push_back({{"signs", json::array({dir[0], dir[1], dir[2], dir[3], dir[4], dir[5]})},
+                       {"reachable", w.reachable},
+                       {"fails", why(w)},
+                       {"max_fraction", lo}});
+  }
+  const int n = std::clamp(g_opts.steps, 5, 201);
+  json pairs = json::array();
+  for (int a = 0; a < 6; ++a)
+    for (int b = a + 1; b < 6; ++b) {
+      json grid = json::array();
+      int reach = 0;
+      for (int i = 0; i < n; ++i) {
+        json row = json::array();
+        for (int j = 0; j < n; ++j) {
+          std::array<double, 6> dir{};
+          dir[a] = 2.0 * i / (n - 1) - 1.0;
+          dir[b] = 2.0 * j / (n - 1) - 1.0;
+          const bool r = st.check(scaled(dir, 1.0)).reachable;
+          reach += r ? 1 : 0;
+          row.push_back(r ? 1 : 0);
+        }
+        grid.push_back(row);
+      }
+      pairs.push_back({{"dofs", json::array({names[a], names[b]})},
+                       {"reachable_fraction", static_cast<double>(reach) / (n * n)},
+                       {"grid", grid}});
+    }
+  json out{{"config", c.source},
+           {"limits", dof_json(L, "_m", "_deg")},
+           {"corners_reachable", n_reach},
+           {"corners", corners},
+           {"min_corner_fraction", worst_scale},
+           {"steps", n},
+           {"pairs", pairs}};
+  std::cout << out.dump(1) << "\n";
+}
+
 void add_config_option(CLI::App* cmd) {
   cmd->add_option("--config", g_opts.config,
                   "Platform YAML (default: $WAVECUE_PLATFORM_CONFIG, else "
@@ -223,6 +298,12 @@ void add_motion_commands(CLI::App& app) {
                                           "default home");
   add_config_option(fk);
   fk->callback(run_fk);
+
+  auto* ws = app.add_subcommand("workspace",
+                                "Workspace study of the rated (Table 1) box: corners, pairs");
+  ws->add_option("--steps", g_opts.steps, "grid points per axis for the pair study (5..201)");
+  add_config_option(ws);
+  ws->callback(run_workspace);
 }
 
 }  // namespace wavecue::app

@@ -14,6 +14,7 @@ namespace wavecue::kinematics {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
 
 bool finite_pose(const PlatformPose& q) noexcept {
   return std::isfinite(q.x_m) && std::isfinite(q.y_m) && std::isfinite(q.z_m) &&
@@ -244,7 +245,15 @@ FkResult Stewart::forward(const LegLengths& legs, const PlatformPose& guess,
   res.max_residual_m = std::isfinite(maxr) ? maxr : kInf;
   if (met) {
     // Working assembly mode only: platform above the base, not turned over, finite attitude.
-    const bool ok = p.z() < 0.0 && R(2, 2) > 0.0 && finite_pose(res.pose);
+    bool ok = p.z() < 0.0 && R(2, 2) > 0.0 && finite_pose(res.pose);
+    // Joint cones: other assembly modes of the same six lengths put joints at angles the
+    // real joints cannot reach (tens of degrees beyond their limits).
+    const double cb = std::cos(std::min(cfg_.base_cone_max_rad + opt.cone_slack_rad, kPi));
+    const double cp = std::cos(std::min(cfg_.platform_cone_max_rad + opt.cone_slack_rad, kPi));
+    for (int i = 0; ok && i < kLegCount; ++i) {
+      const Eigen::Vector3d u = (p + R * cfg_.a_P[i] - cfg_.b_F[i]).normalized();
+      ok = u.dot(cfg_.base_axis_F[i]) >= cb && (-u).dot(R * cfg_.platform_axis_P[i]) >= cp;
+    }
     res.status = ok ? FkStatus::kConverged : FkStatus::kWrongAssembly;
   } else {
     res.status = singular ? FkStatus::kSingular : FkStatus::kMaxIterations;

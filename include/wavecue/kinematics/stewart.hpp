@@ -33,7 +33,8 @@
 //   differentiate with respect to: first-order correct at any attitude. (genhexkins adds δθ
 //   to roll-pitch-yaw, which is only right near zero angles.) Roll-pitch-yaw are read off R
 //   at the end. A result is `converged` only if every |r_i| < tol_m AND the pose is in the
-//   working assembly mode (platform above the base, tilt below 90°, attitude finite); else
+//   working assembly mode (platform above the base, tilt below 90°, attitude finite, every
+//   joint within its cone limit + cone_slack_rad); else
 //   `converged` is false and `status` says why — a wrong pose is never reported as converged.
 //
 // WORKSPACE CHECK  (each with a margin value, > 0 is inside, and a flag)
@@ -73,7 +74,8 @@ enum class FkStatus : std::uint8_t {
   kMaxIterations,      // iteration cap reached without meeting the tolerance
   kSingular,           // J could not be inverted at some iterate
   kBadInput,           // a leg length or the guess is not finite / not positive
-  kWrongAssembly,      // residuals met, but platform below base or tilted over 90°
+  kWrongAssembly,      // residuals met, but another assembly mode: platform below the base,
+                       // tilted over 90°, or a joint far beyond its cone (impossible)
 };
 const char* to_string(FkStatus s) noexcept;
 
@@ -82,6 +84,9 @@ struct FkOptions {
   double tol_m = 1e-11;        // on EVERY leg: max_i |l_i(pose) - L_i| < tol_m
   double max_step_m = 0.05;    // per-iteration clamp on |δp|
   double max_step_rad = 0.2;   // per-iteration clamp on |δθ|
+  // A solution with any joint further than this beyond its cone limit is another assembly
+  // mode of the same legs (the mechanism cannot be there): reported kWrongAssembly.
+  double cone_slack_rad = 0.26;  // 15°
 };
 
 struct FkResult {

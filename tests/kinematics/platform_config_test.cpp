@@ -1,0 +1,138 @@
+// Platform config loading: the shipped file, both joint descriptions, and errors that name the
+// file and key.
+#include "wavecue/kinematics/platform_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "wavecue/config/node.hpp"
+#include "wavecue/kinematics/stewart.hpp"
+
+namespace {
+
+using namespace wavecue;
+using namespace wavecue::kinematics;
+using wavecue::config::ConfigError;
+
+std::string default_text() {
+  std::ifstream in(default_platform_config_path());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Replaces the first occurrence of `from` in the default file by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string t = default_text();
+  const auto pos = t.find(from);
+  EXPECT_NE(pos, std::string::npos) << "test setup: '" << from << "' not in the default file";
+  if (pos != std::string::npos) t.replace(pos, from.size(), to);
+  return t;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    load_platform_config_string(text, "plat.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlatformConfig, DefaultFileLoadsWithTheDocumentedGeometry) {
+  const PlatformConfig c = load_platform_config(default_platform_config_path());
+  EXPECT_EQ(c.name, "electric500");
+  EXPECT_DOUBLE_EQ(c.home_height_m, 0.56);
+  EXPECT_DOUBLE_EQ(c.leg_min_m, 0.55);
+  EXPECT_DOUBLE_EQ(c.leg_max_m, 0.85);
+  // Base joint 0 is at -8 deg on the 0.60 m circle, platform joint 0 at 300 + 10 deg.
+  EXPECT_NEAR(c.b_F[0].x(), 0.60 * std::cos(deg_to_rad(-8)), 1e-12);
+  EXPECT_NEAR(c.b_F[0].y(), 0.60 * std::sin(deg_to_rad(-8)), 1e-12);
+  EXPECT_NEAR(c.a_P[0].x(), 0.40 * std::cos(deg_to_rad(310)), 1e-12);
+  EXPECT_NEAR(c.a_P[0].y(), 0.40 * std::sin(deg_to_rad(310)), 1e-12);
+  EXPECT_NEAR(c.a_P[1].y(), 0.40 * std::sin(deg_to_rad(50)), 1e-12);
+  // Every home leg inside the stroke, at about mid-stroke.
+  const Stewart st(c);
+  for (double l : st.home_legs()) {
+    EXPECT_GT(l, c.leg_min_m + c.stroke_margin_m);
+    EXPECT_LT(l, c.leg_max_m - c.stroke_margin_m);
+    EXPECT_NEAR(l, 0.5 * (c.leg_min_m + c.leg_max_m), 0.02);
+  }
+  EXPECT_TRUE(st.check(c.settled_pose).reachable);
+  EXPECT_GT(c.settled_pose.z_m, 0.0);  // parked below home (+z down)
+}
+
+TEST(PlatformConfig, ExplicitJointListsGiveTheSameGeometryAsTheGenerator) {
+  const PlatformConfig gen = load_platform_config(default_platform_config_path());
+  auto list = [](const std::array<Eigen::Vector3d, kLegCount>& p) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "    joints_m:\n";
+    for (int i = 0; i < kLegCount; ++i)
+      s << "      leg" << i << ": [" << p[i].x() << ", " << p[i].y() << ", " << p[i].z() << "]\n";
+    return s.str();
+  };
+  std::string t = default_text();
+  auto swap_block = [&](const std::string& start, const std::string& end, const std::string& by) {
+    const auto a = t.find(start);
+    const auto b = t.find(end, a);
+    ASSERT_NE(a, std::string::npos);
+    ASSERT_NE(b, std::string::npos);
+    t.replace(a, b - a, by);
+  };
+  swap_block("    radius_m: 0.60", "  platform:", list(gen.b_F));
+  swap_block("    radius_m: 0.40", "  cone_axis:", list(gen.a_P));
+  const PlatformConfig ex = load_platform_config_string(t, "explicit.yaml");
+  for (int i = 0; i < kLegCount; ++i) {
+    EXPECT_LT((ex.b_F[i] - gen.b_F[i]).norm(), 1e-15);
+    EXPECT_LT((ex.a_P[i] - gen.a_P[i]).norm(), 1e-15);
+  }
+}
+
+TEST(PlatformConfig, MinMaxLengthsAreAnAlternativeToRetractedPlusStroke) {
+  const PlatformConfig c = load_platform_config_string(
+      edited("  retracted_length_m: 0.55\n  stroke_m: 0.30",
+             "  min_length_m: 0.55\n  max_length_m: 0.85"),
+      "minmax.yaml");
+  EXPECT_DOUBLE_EQ(c.leg_max_m, 0.85);
+  EXPECT_NE(error_of(edited("  stroke_m: 0.30", "  stroke_m: 0.30\n  max_length_m: 0.9"))
+                .find("legs.max_length_m"),
+            std::string::npos);
+}
+
+TEST(PlatformConfig, ErrorsNameTheFileAndTheKey) {
+  struct Case {
+    std::string from, to, expect;
+  };
+  const Case cases[] = {
+      {"home_height_m: 0.56", "home_height_m: -1", "geometry.home_height_m"},
+      {"home_height_m: 0.56", "home_height_m: .nan", "geometry.home_height_m"},
+      {"    radius_m: 0.60", "    radius_m: 0.60\n    joints_m: {}", "geometry.base.joints_m"},
+      {"  diameter_m: 0.090", "  diametre_m: 0.090", "legs.diameter_m"},  // missing
+      {"  clearance_min_m: 0.005", "  clearance_min_m: 0.005\n  colour: red", "legs.colour"},
+      {"  stroke_margin_m: 0.010", "  stroke_margin_m: 0.2", "legs.stroke_margin_m"},
+      {"    roll_deg: 25", "    roll_deg: 40", "limits.displacement.roll_deg"},  // unreachable
+      {"    heave_m: 0.085", "    heave_m: 0.2", "limits.displacement.heave_m"},
+      {"    yaw_deg_s: 40", "    yaw_deg_s: 400", "limits.velocity.yaw_deg_s"},    // too fast
+      {"  z_m: 0.12 ", "  z_m: 0.4 ", "settled_pose"},                              // parked
+      {"  platform_cone_max_deg: 40", "  platform_cone_max_deg: 10", "limits.displacement."},
+      {"cone_axis: home_leg", "cone_axis: sideways", "geometry.cone_axis"},
+  };
+  for (const auto& c : cases) {
+    const std::string msg = error_of(edited(c.from, c.to));
+    EXPECT_NE(msg.find("plat.yaml"), std::string::npos) << c.to << ": " << msg;
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << c.to << ": " << msg;
+  }
+  // A missing file is named.
+  try {
+    load_platform_config("/nonexistent/plat.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/plat.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
