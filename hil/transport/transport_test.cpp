@@ -222,7 +222,9 @@ TEST(CanTransport, ReceiveTimestampsAreKernelTimesMonotonicAndCloseToTheSend) {
   ASSERT_EQ(receive_n(*rx_real, got_real, kN), kN);
   // The offset REALTIME->MONOTONIC is measured at open() to within the time of three
   // clock_gettime calls (microseconds natively, ~0.3 ms inside user-mode-linux).
-  constexpr time_ns kTol = 2 * kNsPerMs;
+  const time_ns kTol = 2 * kNsPerMs + rx->clock_offset_uncertainty();
+  std::printf("[info] realtime->monotonic offset uncertainty %.1f us\n",
+              static_cast<double>(rx->clock_offset_uncertainty()) / 1e3);
   for (int i = 0; i < kN; ++i) {
     SCOPED_TRACE(i);
     EXPECT_EQ(got[i].data[0], i);
@@ -235,7 +237,7 @@ TEST(CanTransport, ReceiveTimestampsAreKernelTimesMonotonicAndCloseToTheSend) {
     if (i > 0) {
       EXPECT_GE(got[i].rx_time, got[i - 1].rx_time);
     }
-    EXPECT_GE(got_real[i].rx_time, t_send_real[i] - kTol);
+    EXPECT_GE(got_real[i].rx_time, t_send_real[i] - 2 * kNsPerMs);
     if (i > 0) {
       EXPECT_GE(got_real[i].rx_time, got_real[i - 1].rx_time);
     }

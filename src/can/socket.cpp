@@ -280,13 +280,22 @@ CanSocket::~CanSocket() {
 void CanSocket::resync_clock() noexcept {
   if (clock_ != TimestampClock::monotonic) {
     real_minus_mono_ = 0;
+    offset_uncertainty_ = 0;
     return;
   }
-  // Bracket the realtime read by two monotonic reads and take the midpoint.
-  const time_ns m0 = now_ns(CLOCK_MONOTONIC);
-  const time_ns r = now_ns(CLOCK_REALTIME);
-  const time_ns m1 = now_ns(CLOCK_MONOTONIC);
-  real_minus_mono_ = r - (m0 + (m1 - m0) / 2);
+  // Bracket a realtime read by two monotonic reads and take the midpoint; keep the narrowest
+  // of a few tries (a preemption between the reads widens the bracket, not the estimate).
+  time_ns best_width = -1;
+  for (int i = 0; i < 5; ++i) {
+    const time_ns m0 = now_ns(CLOCK_MONOTONIC);
+    const time_ns r = now_ns(CLOCK_REALTIME);
+    const time_ns m1 = now_ns(CLOCK_MONOTONIC);
+    if (best_width < 0 || m1 - m0 < best_width) {
+      best_width = m1 - m0;
+      real_minus_mono_ = r - (m0 + (m1 - m0) / 2);
+    }
+  }
+  offset_uncertainty_ = best_width / 2 + 1;
 }
 
 void CanSocket::count_tx_failure(int e, std::uint64_t frames) noexcept {

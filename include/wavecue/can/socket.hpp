@@ -178,6 +178,9 @@ class CanSocket {
   /// clock_gettime calls). Call it outside the cycle, e.g. once a second from a slow thread
   /// that owns this socket, or never if the wall clock is not stepped.
   void resync_clock() noexcept;
+  /// How far the REALTIME -> MONOTONIC offset may be off (half the narrowest bracket of the
+  /// last resync_clock(); 0 unless TimestampClock::monotonic).
+  time_ns clock_offset_uncertainty() const noexcept { return offset_uncertainty_; }
 
   Stats stats() const noexcept { return stats_; }
   const std::string& interface_name() const noexcept { return iface_; }
@@ -198,6 +201,7 @@ class CanSocket {
   int max_batch_ = 0;
   TimestampClock clock_ = TimestampClock::none;
   time_ns real_minus_mono_ = 0;
+  time_ns offset_uncertainty_ = 0;
   std::unique_ptr<Buffers> buf_;
   std::vector<CanEvent> events_;  // ring, capacity fixed at open()
   int ev_head_ = 0, ev_count_ = 0;
