@@ -18,7 +18,7 @@
 # no status: the kernel died, modules missing, ...). The bench prints one line on stderr:
 #   wavecue-bench: mode=uml boot_s=3.9 run_s=1.2 status=0
 #
-# Native mode runs the command in a new network namespace (unshare --net; as root, or as a
+# Native mode runs the command in new network and PID namespaces (unshare; as root, or as a
 # user with unprivileged user namespaces if the vcan module is already loaded), so the host's
 # own interfaces are never touched and the namespace's interfaces vanish with it. User-mode-linux
 # mode boots /usr/bin/linux.uml with the host filesystem as its root (hostfs), so the same
@@ -124,11 +124,13 @@ native_possible() {
 }
 
 run_native() {
-  local u=(unshare --net)
+  # A new network namespace (private interfaces) and PID namespace (the command is PID 1 there:
+  # when it ends, every process it left behind is killed, as halt does under UML).
+  local u=(unshare --net --pid --fork --mount-proc)
   if [ "$(id -u)" = 0 ]; then
     modprobe -q vcan 2>/dev/null; modprobe -q vxcan 2>/dev/null; modprobe -q can-raw 2>/dev/null
   else
-    u=(unshare --user --map-root-user --net)
+    u=(unshare --user --map-root-user --net --pid --fork --mount-proc)
   fi
   local body t0 t1 rc
   body="$(setup_ifaces)

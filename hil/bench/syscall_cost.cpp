@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   struct timespec next {};
   clock_gettime(CLOCK_MONOTONIC, &next);
   time_ns work_acc = 0;
+  long skipped = 0;
   for (int c = 0; c < cycles; ++c) {
     next.tv_nsec += 1'000'000;
     if (next.tv_nsec >= 1'000'000'000) {
@@ -107,17 +108,26 @@ int main(int argc, char** argv) {
         woke - (static_cast<time_ns>(next.tv_sec) * 1'000'000'000 + next.tv_nsec);
     tx.socket->send(f, 7);
     rx.socket->receive(got, 64);
-    work_acc += now() - woke;
+    const time_ns done = now();
+    work_acc += done - woke;
+    // Skip policy: if we fell more than a period behind, restart the schedule from now
+    // (otherwise one stall makes every later cycle "late").
+    const time_ns next_ns = static_cast<time_ns>(next.tv_sec) * 1'000'000'000 + next.tv_nsec;
+    if (done - next_ns > 1'000'000) {
+      ++skipped;
+      next.tv_sec = static_cast<time_t>(done / 1'000'000'000);
+      next.tv_nsec = static_cast<long>(done % 1'000'000'000);
+    }
   }
   std::vector<time_ns> s = late;
   std::sort(s.begin(), s.end());
   const auto late_count = std::count_if(late.begin(), late.end(), [](time_ns l) { return l > 500'000; });
   std::printf("  \"cycle_1khz\": {\"cycles\": %d, \"work_us_mean\": %.1f, \"wake_late_us_p50\": %.1f, "
-              "\"p99\": %.1f, \"max\": %.1f, \"late_over_500us\": %ld},\n",
+              "\"p99\": %.1f, \"max\": %.1f, \"late_over_500us\": %ld, \"restarts_after_overrun\": %ld},\n",
               cycles, static_cast<double>(work_acc) / cycles / 1e3,
               static_cast<double>(s[s.size() / 2]) / 1e3,
               static_cast<double>(s[s.size() * 99 / 100]) / 1e3,
-              static_cast<double>(s.back()) / 1e3, static_cast<long>(late_count));
+              static_cast<double>(s.back()) / 1e3, static_cast<long>(late_count), skipped);
   const Stats st = tx.socket->stats();
   std::printf("  \"tx_frames\": %llu, \"tx_failures\": %llu\n}\n",
               static_cast<unsigned long long>(st.tx_frames),
