@@ -19,19 +19,25 @@
 //   8 vertices / 4 face corners):
 //   * fully dry (depth <= -r) or fully wet (depth >= r), r = h/2 (|n1|+|n2|+|n3|): early exit.
 //   * otherwise the closed form by inclusion-exclusion over the 8 vertices: reflect the axes so
-//     that every n_i >= 0, measure vertex coordinates from the "driest" corner (c = -h/2 (1,1,1))
-//     so the region is {w in [0,h]^3 : n.w < s}, s = depth + n.(h/2)(1,1,1) ... with d_v = s - n.v:
-//         V      = sum_v (-1)^|v| max(0, d_v)^3 / (6 n1 n2 n3)
-//         M_i    = sum_v (-1)^|v| [ v_i max(0,d_v)^3 / (6 n1 n2 n3) + max(0,d_v)^4 / (24 n1 n2 n3 n_i) ]
-//         centroid_i = M_i / V (then shifted back and reflected).
-//     The wetted area of a face is the 2-D analogue (4 corners, max(0,d)^2 / (2 n_a n_b)).
-//   * the formulas divide by the normal's components; each |n_i| is raised to at least
-//     kClipEpsilon (1e-3) and n is NOT renormalised, so the plane is tilted by < 1e-3 rad about
-//     the cube centre's projection. ERROR: exact (to ~1e-9 h^3 rounding) when every |n_i| >=
-//     kClipEpsilon; otherwise |dV| <= ~1e-3 h^3, |d centroid| <= ~1e-3 h, |d area| <= ~1e-3 h^2;
-//     for the level cube (n = (0,0,1)) the tilt is symmetric and the volume error is O(eps^2).
-//     tests/physics/hull/cube_clip_test.cpp checks these bounds against the exact clipper on
-//     random planes and orientations.
+//     that every m_i = |n_i| >= 0 and measure t from the driest corner (t = u + h/2 after the
+//     reflection); the DRY part is {t in [0,h]^3 : m.t < c}, c = h/2 (m1+m2+m3) - depth (the wet
+//     part is the same form seen from the wettest corner, c' = h/2 sum m + depth; the smaller of
+//     the two is computed directly, the other as h^3 minus it). With v the corners in {0,h}^3
+//     and d_v = c - m.v:
+//         V      = sum_v (-1)^|v| max(0, d_v)^3 / (6 m1 m2 m3)
+//         M_i    = sum_v (-1)^|v| [ v_i max(0,d_v)^3 / (6 m1 m2 m3) + max(0,d_v)^4 / (24 m1 m2 m3 m_i) ]
+//         centroid_i = M_i / V (then shifted back to the cube centre and un-reflected).
+//     The wetted area of a face is computed exactly for any normal: the integral over one face
+//     axis of the clamped linear wet length along the other (no division by a small component).
+//   * the formulas divide by the normal's components. A component |n_i| < kClipEpsilon (1e-3)
+//     is treated as exactly zero: the region is a prism along axis i, evaluated with the plane
+//     at the axis' mid-point (volume = h * the 2-D area, centroid_i = 0; the 2-D/1-D formulas
+//     are the same inclusion-exclusion with max(0,d)^2/2 or max(0,d)). A level cube
+//     (n = (0,0,+-1)) is therefore exact and unbiased (no spurious roll/pitch moment).
+//   ERROR (tests/physics/hull/cube_clip_test.cpp, 200,000 random planes and orientations, a third
+//     of them within 1e-1 .. 1e-9 of an axis): all |n_i| >= 1e-3: |dV| < 1e-9 h^3, |d(V c)| <
+//     1e-8 h^4 (rounding only). Some |n_i| < 1e-3: |dV| < 2e-4 h^3 and |d(V c)| < 2e-4 h^4
+//     (bound ~ eps/8). Face areas: < 1e-9 h^2 for every normal.
 // EXACT (clip_cube_exact, reference for tests): clips the 6 face polygons by the plane, closes
 //   the cut with the section polygon and integrates volume and first moments over the closed
 //   polyhedron (divergence theorem); face areas by clipping each face polygon (shoelace).
@@ -40,6 +46,7 @@
 #include <cstddef>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "wavecue/physics/hull.hpp"
 

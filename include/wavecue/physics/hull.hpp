@@ -35,6 +35,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace wavecue::config {
 class Node;
@@ -156,7 +157,7 @@ struct RibParams {
   double beam_m = 2.5;
   double tube_diameter_m = 0.5;
   double deadrise_deg = 22.0;
-  double floor_height_m = 0.42;          // rigid hull solid from the keel up to this height
+  double floor_height_m = 0.30;          // rigid hull solid from the keel up to this height
   double tube_centre_height_m = 0.55;    // above the keel
   double tube_aft_overhang_m = 0.35;     // tube cones behind the transom
   double bow_start_fraction = 0.62;      // tubes start converging here

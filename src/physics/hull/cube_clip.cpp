@@ -2,41 +2,85 @@
 #include "wavecue/physics/cube_clip.hpp"
 
 #include <algorithm>
+
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace wavecue::physics {
 
 namespace {
 
-// Region {t in [0,h]^3 : m.t < c} (m_i > 0): volume and first moment about t = 0, by
-// inclusion-exclusion over the 8 corner simplices (cube_clip.hpp).
-inline void corner3(double h, const double m[3], double c, double& V, double M[3]) noexcept {
-  const double P = m[0] * m[1] * m[2];
-  double v = 0.0, m0 = 0.0, m1 = 0.0, m2 = 0.0, q0 = 0.0, q1 = 0.0, q2 = 0.0;
-  for (int b = 0; b < 8; ++b) {
-    const double vx = (b & 1) ? h : 0.0, vy = (b & 2) ? h : 0.0, vz = (b & 4) ? h : 0.0;
-    const double d = std::max(0.0, c - (m[0] * vx + m[1] * vy + m[2] * vz));
-    const double sign = (((b & 1) + ((b >> 1) & 1) + ((b >> 2) & 1)) & 1) ? -1.0 : 1.0;
-    const double d3 = sign * d * d * d, d4 = d3 * d;
-    v += d3;
-    m0 += vx * d3;
-    m1 += vy * d3;
-    m2 += vz * d3;
-    q0 += d4;
-    q1 += d4;
-    q2 += d4;
+// F_d(s) = max(0, s)^d / d!  (F_0 = step).
+inline double F(int d, double s) noexcept {
+  if (s <= 0.0) return 0.0;
+  switch (d) {
+    case 0: return 1.0;
+    case 1: return s;
+    case 2: return 0.5 * s * s;
+    case 3: return s * s * s / 6.0;
+    default: return s * s * s * s / 24.0;
   }
-  V = v / (6.0 * P);
-  M[0] = m0 / (6.0 * P) + q0 / (24.0 * P * m[0]);
-  M[1] = m1 / (6.0 * P) + q1 / (24.0 * P * m[1]);
-  M[2] = m2 / (6.0 * P) + q2 / (24.0 * P * m[2]);
 }
 
-// Region {t in [0,h]^2 : m.t < c}: area.
-inline double corner2(double h, double ma, double mb, double c) noexcept {
-  const double d00 = std::max(0.0, c), d10 = std::max(0.0, c - ma * h),
-               d01 = std::max(0.0, c - mb * h), d11 = std::max(0.0, c - (ma + mb) * h);
-  return (d00 * d00 - d10 * d10 - d01 * d01 + d11 * d11) / (2.0 * ma * mb);
+// Region {t in [0,h]^D : m.t < c}, m_i >= 0, D = 2 or 3: measure (volume or area) and first
+// moments about t = 0. Components below kClipEpsilon are treated as exactly zero (the region is
+// a prism along them; the plane is evaluated at their mid-point), the others by
+// inclusion-exclusion over the corners of the remaining dimensions (cube_clip.hpp).
+template <int D>
+inline double corner(double h, const double* m, double c, double* M) noexcept {
+  int big[D];
+  int nb = 0;
+  double prod = 1.0, hk = 1.0;
+  for (int i = 0; i < D; ++i) {
+    if (m[i] >= kClipEpsilon) {
+      big[nb++] = i;
+      prod *= m[i];
+    } else {
+      c -= 0.5 * m[i] * h;
+      hk *= h;
+    }
+  }
+  double v = 0.0, mom[D] = {}, q[D] = {};
+  for (int b = 0; b < (1 << nb); ++b) {
+    double dv = c;
+    int parity = 0;
+    for (int j = 0; j < nb; ++j)
+      if (b & (1 << j)) {
+        dv -= m[big[j]] * h;
+        parity ^= 1;
+      }
+    const double sign = parity ? -1.0 : 1.0;
+    const double f = sign * F(nb, dv);
+    v += f;
+    if (M) {
+      const double g = sign * F(nb + 1, dv);
+      for (int j = 0; j < nb; ++j) {
+        if (b & (1 << j)) mom[big[j]] += h * f;
+        q[big[j]] += g;
+      }
+    }
+  }
+  const double vol = hk * v / prod;
+  if (M) {
+    for (int i = 0; i < D; ++i) M[i] = 0.5 * h * vol;  // prism dimensions: mid-point
+    for (int j = 0; j < nb; ++j) {
+      const int i = big[j];
+      M[i] = hk * (mom[i] + q[i] / m[i]) / prod;
+    }
+  }
+  return vol;
+}
+
+// Area of {t in [0,h]^2 : ma ta + mb tb < c}, exact for every ma, mb >= 0 (no cancellation):
+// the integral over ta of clamp((c - ma ta) / mb, 0, h), a clamped linear function.
+inline double dry_area(double h, double ma, double mb, double c) noexcept {
+  if (ma > mb) std::swap(ma, mb);  // mb is the larger (> 0 for a unit normal's face pair or 0)
+  if (mb <= 0.0) return c > 0.0 ? h * h : 0.0;
+  auto g = [&](double t) { return (c - ma * t) / mb; };
+  if (ma <= 0.0) return h * std::clamp(g(0.0), 0.0, h);
+  const double t_full = std::clamp((c - mb * h) / ma, 0.0, h);  // g >= h before this
+  const double t_zero = std::clamp(c / ma, 0.0, h);             // g <= 0 after this
+  return h * t_full + (t_zero - t_full) * 0.5 * (g(t_full) + g(t_zero));
 }
 
 inline double face_wet(double h, double na, double nb, double delta) noexcept {
@@ -44,18 +88,15 @@ inline double face_wet(double h, double na, double nb, double delta) noexcept {
   const double h2 = h * h;
   if (delta >= reach) return h2;
   if (delta <= -reach) return 0.0;
-  const double ma = std::max(std::abs(na), kClipEpsilon), mb = std::max(std::abs(nb), kClipEpsilon);
-  const double half = 0.5 * h * (ma + mb);
-  const double a = delta >= 0.0 ? h2 - corner2(h, ma, mb, half - delta) : corner2(h, ma, mb, half + delta);
-  return std::clamp(a, 0.0, h2);
+  return std::clamp(h2 - dry_area(h, std::abs(na), std::abs(nb), reach - delta), 0.0, h2);
 }
 
 }  // namespace
 
 double clip_cube_volume(double h, const Eigen::Vector3d& n, double depth,
                         Eigen::Vector3d* centroid) noexcept {
-  const double an[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
-  const double reach = 0.5 * h * (an[0] + an[1] + an[2]);
+  const double m[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
+  const double reach = 0.5 * h * (m[0] + m[1] + m[2]);
   const double vol = h * h * h;
   if (depth >= reach) {
     if (centroid) centroid->setZero();
@@ -65,21 +106,18 @@ double clip_cube_volume(double h, const Eigen::Vector3d& n, double depth,
     if (centroid) centroid->setZero();
     return 0.0;
   }
-  const double m[3] = {std::max(an[0], kClipEpsilon), std::max(an[1], kClipEpsilon),
-                       std::max(an[2], kClipEpsilon)};
-  const double half = 0.5 * h * (m[0] + m[1] + m[2]);
   double V, M[3], w[3];
   if (depth >= 0.0) {
     // Wet is the larger part: compute the dry corner (t = 0 is the driest vertex) and subtract.
-    double Vd, Md[3];
-    corner3(h, m, half - depth, Vd, Md);
+    double Md[3];
+    const double Vd = corner<3>(h, m, reach - depth, Md);
     V = vol - Vd;
     for (int i = 0; i < 3; ++i) M[i] = vol * 0.5 * h - Md[i];
     const double inv = V > 0.0 ? 1.0 / V : 0.0;
     for (int i = 0; i < 3; ++i) w[i] = M[i] * inv - 0.5 * h;
   } else {
     // Wet is the smaller part: the corner at the wettest vertex, t' = h - t.
-    corner3(h, m, half + depth, V, M);
+    V = corner<3>(h, m, reach + depth, M);
     const double inv = V > 0.0 ? 1.0 / V : 0.0;
     for (int i = 0; i < 3; ++i) w[i] = 0.5 * h - M[i] * inv;
   }

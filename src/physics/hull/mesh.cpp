@@ -1,5 +1,7 @@
 // STL reading/writing, watertightness, and voxelisation of closed meshes by ray parity.
 #include <algorithm>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
 #include <fstream>

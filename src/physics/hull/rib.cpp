@@ -77,8 +77,9 @@ struct RibGeometry {
       const double rise = p.tube_bow_rise_m * std::sin(a);
       half.emplace_back(x, y, -p.tube_centre_height_m - rise);
     }
-    for (auto it = half.rbegin(); it != half.rend(); ++it) centre.emplace_back(it->x(), -it->y(), it->z());
-    for (std::size_t i = 1; i < half.size(); ++i) centre.push_back(half[i]);
+    // Port aft -> port bow -> (bow point) -> starboard bow -> starboard aft: one open U.
+    for (const Eigen::Vector3d& c : half) centre.emplace_back(c.x(), -c.y(), c.z());
+    for (auto it = half.rbegin() + 1; it != half.rend(); ++it) centre.push_back(*it);
     lo = Eigen::Vector3d(-p.tube_aft_overhang_m - r, -0.5 * p.beam_m, -p.tube_centre_height_m - p.tube_bow_rise_m - r);
     hi = Eigen::Vector3d(p.length_m, 0.5 * p.beam_m, 0.0);
     lo.z() = std::min(lo.z(), -p.floor_height_m - p.bow_rise_m);
