@@ -133,7 +133,9 @@ run_native() {
     u=(unshare --user --map-root-user --net --pid --fork --mount-proc)
   fi
   local body t0 t1 rc
-  body="$(setup_ifaces)
+  body="(
+$(setup_ifaces)
+) || { echo 'wavecue-bench: could not create vcan0/vcan1 in the namespace' >&2; exit 125; }
 $(command_text)"
   t0=$(now_ns)
   timeout -k 5 "$TIMEOUT_S" "${u[@]}" bash -c "$body"

@@ -32,8 +32,16 @@ out=$($B --sh 'ip -d link show vcan0 | grep -q "mtu 72" || exit 3
 ip -d link show vcan1 | grep -q "mtu 72" || exit 4
 ip link show vxcan0 >/dev/null && ip link show vxcan1 >/dev/null || exit 5
 candump -n 1 -L vxcan1 > $WAVECUE_BENCH_DIR/dump & sleep 0.5; cansend vxcan0 5A5#0102; wait
-cat $WAVECUE_BENCH_DIR/dump; test -d /dev/shm -a -w /dev/shm || exit 6; echo script-done' 2>&1)
-check "script, interfaces, vxcan pair" 0 $? "$out" "vxcan1 5A5#0102"
+cat $WAVECUE_BENCH_DIR/dump; test -d /dev/shm -a -w /dev/shm || exit 6
+# The native mode, for real: this UML kernel has CAN, so a nested bench runs natively here.
+WAVECUE_BENCH=native hil/bench/run-in-bench.sh --sh "ip -d link show vcan1 | grep -q \"mtu 72\" || exit 8
+sleep 100 & exit 9"; echo native-status=$?
+pgrep -x sleep >/dev/null && echo native-leftover-process
+echo script-done' 2>&1)
+st=$?
+check "script, interfaces, vxcan pair" 0 $st "$out" "vxcan1 5A5#0102"
+check "native mode (nested in UML): status" 0 $st "$out" "native-status=9"
+if grep -q native-leftover-process <<<"$out"; then echo "FAIL native mode left a process"; fails=$((fails+1)); fi
 
 # The kernel ends without writing a status: the bench says so and fails.
 out=$($B --sh 'halt -f' 2>&1); check "kernel ends without status" 125 $? "$out" "without a status"
