@@ -4,7 +4,8 @@ add_executable(wavecue_bench_syscalls syscall_cost.cpp)
 set_target_properties(wavecue_bench_syscalls PROPERTIES OUTPUT_NAME wavecue-bench-syscalls)
 target_link_libraries(wavecue_bench_syscalls PRIVATE wavecue_can wavecue_warnings)
 
-# The bench script itself, checked without CAN: bad usage and a failing/hanging command.
+# The bench script itself: status/arguments/output, interfaces, native mode (nested in UML),
+# bad usage, a kernel ending without status, a hung command, nothing left behind.
 add_test(NAME hil_bench_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selftest.sh)
 set_tests_properties(hil_bench_selftest PROPERTIES ENVIRONMENT WAVECUE_BENCH_TIMEOUT=500)
 set_tests_properties(hil_bench_selftest PROPERTIES LABELS hil TIMEOUT 600
