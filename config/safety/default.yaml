@@ -32,12 +32,13 @@ pose:                          # per degree of freedom, about home; angles in de
     roll_deg_s3: 50000
     pitch_deg_s3: 50000
     yaw_deg_s3: 50000
+  brake_fraction: 0.5          # braking plans decelerate at 0.5 x the limit above, all axes at
+                               # once within the legs' accel_max (checked at load)
 
 legs:
   stroke_margin_m: 0.010       # kept free at both ends (>= the platform's own margin)
   speed_max_m_s: 0.40          # <= actuator.max_speed_m_s
   accel_max_m_s2: 10.0         # <= actuator.max_accel_m_s2
-  brake_fraction: 0.5          # share of accel_max assumed by the leg look-ahead
   check_workspace: true        # joint cones and leg-leg clearance as well
 
 ramps:                         # engage (settled -> neutral) and park (-> settled)

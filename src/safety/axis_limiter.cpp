@@ -18,15 +18,39 @@ inline double sgn(double e) noexcept { return e > 0.0 ? 1.0 : (e < 0.0 ? -1.0 : 
 
 }  // namespace
 
-PlanPeak upper_plan_peak(double x, double v, double alpha, double d, double a_max,
+PlanPeak upper_plan_peak(double x, double v, double alpha, double d, double b_max,
                          double T) noexcept {
-  // n = number of ramp samples (a_i = alpha - (i-1) d > -A); bounded by ceil(2A/d) + 1.
-  const double n = alpha > -a_max ? std::ceil((alpha + a_max) / d) : 0.0;
   PlanPeak p;
   // First sample (i = 1) is always part of the plan: a_1 = alpha.
   const double v1 = v + alpha * T;
   p.v = v1;
   p.x = x + T * v1;
+  if (alpha < -b_max) {
+    // Ramp UP toward -B: a_i = alpha + (i-1) d < -B for i <= n. Every a_i < 0, so v only
+    // falls (peak velocity = v1) and x peaks at the last sample with v_i > 0.
+    const double n = std::ceil((-b_max - alpha) / d);
+    auto vr = [&](double i) { return v + T * (i * alpha + d * i * (i - 1.0) * 0.5); };
+    auto xr = [&](double i) {
+      return x + T * i * v + T * T * (alpha * i * (i + 1.0) * 0.5 + d * (i - 1.0) * i * (i + 1.0) / 6.0);
+    };
+    const double vn = vr(n), xn = xr(n);
+    if (vn > 0.0) {
+      const double js = std::ceil(vn / (b_max * T)) - 1.0;
+      for (double j = std::max(0.0, js - 1.0); j <= js + 1.0; j += 1.0)
+        p.x = std::max(p.x, xn + T * (j * vn - b_max * T * j * (j + 1.0) * 0.5));
+    } else if (v1 > 0.0) {
+      // Smaller root of (dT/2) i^2 + T (alpha - d/2) i + v = 0 (v_i falling through zero).
+      const double b = alpha - 0.5 * d;
+      const double disc = std::max(0.0, b * b - 2.0 * d * v / T);
+      const double im = (-b - std::sqrt(disc)) / d;
+      const double is = std::clamp(std::ceil(im) - 1.0, 1.0, n);
+      for (double i = std::max(1.0, is - 1.0); i <= std::min(n, is + 1.0); i += 1.0)
+        p.x = std::max(p.x, xr(i));
+    }
+    return p;
+  }
+  // Ramp DOWN toward -B: n = number of ramp samples (a_i = alpha - (i-1) d > -B).
+  const double n = alpha > -b_max ? std::ceil((alpha + b_max) / d) : 0.0;
   // Peak velocity: last ramp sample with a_i > 0, i = ceil(alpha/d) (neighbours for rounding).
   if (alpha > 0.0 && n >= 1.0) {
     const double k = std::min(n, std::ceil(alpha / d));
@@ -37,10 +61,10 @@ PlanPeak upper_plan_peak(double x, double v, double alpha, double d, double a_ma
   const double vn = ramp_v(v, alpha, d, T, n);
   const double xn = ramp_x(x, v, alpha, d, T, n);
   if (vn > 0.0) {
-    // In the hold phase (a = -A): v_{n+j} = vn - j A T > 0  <=>  j < vn / (A T).
-    const double js = std::ceil(vn / (a_max * T)) - 1.0;
+    // In the hold phase (a = -B): v_{n+j} = vn - j B T > 0  <=>  j < vn / (B T).
+    const double js = std::ceil(vn / (b_max * T)) - 1.0;
     for (double j = std::max(0.0, js - 1.0); j <= js + 1.0; j += 1.0) {
-      const double xj = xn + T * (j * vn - a_max * T * j * (j + 1.0) * 0.5);
+      const double xj = xn + T * (j * vn - b_max * T * j * (j + 1.0) * 0.5);
       if (j >= 1.0 || n >= 1.0) p.x = std::max(p.x, xj);
     }
   } else if (n >= 1.0) {
@@ -59,8 +83,34 @@ PlanPeak upper_plan_peak(double x, double v, double alpha, double d, double a_ma
 
 double worst_plan_excursion(const AxisLimits& lim, double T) noexcept {
   const double d = lim.j_max * T;
-  const double alpha = std::max(lim.a_max - d, -lim.a_max);
-  return upper_plan_peak(0.0, lim.v_max, alpha, d, lim.a_max, T).x;
+  const double alpha = std::max(lim.a_max - d, -lim.b_max);
+  return upper_plan_peak(0.0, lim.v_max, alpha, d, lim.b_max, T).x;
+}
+
+double upper_plan_x(double x, double v, double alpha, double d, double b_max, double T,
+                    double i) noexcept {
+  if (i <= 0.0) return x;
+  if (alpha < -b_max) {
+    const double n = std::ceil((-b_max - alpha) / d);
+    auto vr = [&](double k) { return v + T * (k * alpha + d * k * (k - 1.0) * 0.5); };
+    auto xr = [&](double k) {
+      return x + T * k * v + T * T * (alpha * k * (k + 1.0) * 0.5 + d * (k - 1.0) * k * (k + 1.0) / 6.0);
+    };
+    if (i <= n) return xr(i);
+    const double j = i - n, vn = vr(n);
+    return xr(n) + T * (j * vn - b_max * T * j * (j + 1.0) * 0.5);
+  }
+  const double n = alpha > -b_max ? std::ceil((alpha + b_max) / d) : 0.0;
+  if (i <= n) return ramp_x(x, v, alpha, d, T, i);
+  const double j = i - n, vn = ramp_v(v, alpha, d, T, n);
+  return ramp_x(x, v, alpha, d, T, n) + T * (j * vn - b_max * T * j * (j + 1.0) * 0.5);
+}
+
+double upper_plan_stop_index(double v, double alpha, double d, double b_max, double T) noexcept {
+  // Samples until v <= 0 under the plan: at most (ramp) + (hold) samples, closed form bound.
+  const double ramp = alpha > -b_max ? std::ceil((alpha + b_max) / d) : std::ceil((-b_max - alpha) / d);
+  const double v_ramp_max = v + std::max(0.0, alpha) * std::max(0.0, alpha) / (2.0 * d / T) + std::fabs(alpha) * T;
+  return ramp + std::max(0.0, std::ceil(std::max(0.0, v_ramp_max) / (b_max * T)));
 }
 
 void AxisLimiter::configure(const AxisLimits& lim, double T) noexcept {
@@ -90,20 +140,18 @@ constexpr double kSlack = 1e-12;
 }
 
 bool AxisLimiter::upper_ok(double alpha) const noexcept {
-  const PlanPeak p = upper_plan_peak(x_, v_, alpha, d_, lim_.a_max, T_);
+  const PlanPeak p = upper_plan_peak(x_, v_, alpha, d_, lim_.b_max, T_);
   return p.x <= lim_.x_hi + kSlack * (lim_.x_hi - lim_.x_lo) && p.v <= lim_.v_max * (1.0 + kSlack);
 }
 
 bool AxisLimiter::lower_ok(double alpha) const noexcept {
-  const PlanPeak p = upper_plan_peak(-x_, -v_, -alpha, d_, lim_.a_max, T_);
+  const PlanPeak p = upper_plan_peak(-x_, -v_, -alpha, d_, lim_.b_max, T_);
   return p.x <= -lim_.x_lo + kSlack * (lim_.x_hi - lim_.x_lo) && p.v <= lim_.v_max * (1.0 + kSlack);
 }
 
 bool AxisLimiter::is_safe_in(double lo, double hi) const noexcept {
-  const double aL = std::max(a_ - d_, -lim_.a_max);
-  const double aH = std::min(a_ + d_, lim_.a_max);
-  const PlanPeak up = upper_plan_peak(x_, v_, aL, d_, lim_.a_max, T_);
-  const PlanPeak dn = upper_plan_peak(-x_, -v_, -aH, d_, lim_.a_max, T_);
+  const PlanPeak up = upper_plan_peak(x_, v_, up_brake(), d_, lim_.b_max, T_);
+  const PlanPeak dn = upper_plan_peak(-x_, -v_, -down_brake(), d_, lim_.b_max, T_);
   return x_ >= lo && x_ <= hi && up.x <= hi && up.v <= lim_.v_max && dn.x <= -lo &&
          dn.v <= lim_.v_max;
 }
@@ -121,19 +169,20 @@ double AxisLimiter::clamp_admissible(double want) noexcept {
   const bool dn = lower_ok(w);
   if (up && dn) return w;
   ++stats_.shaped;
-  const double brake_side = v_ >= 0.0 ? aL : aH;
+  const double ub = up_brake(), db = down_brake();
+  const double brake_side = v_ >= 0.0 ? ub : db;
   if (!up && !dn) {
     ++stats_.conflicts;
     return brake_side;
   }
   constexpr int kBisect = 12;
   if (!up) {
-    // u* in [aL, w): aL is the upper plan's own next sample, admissible by invariance.
-    if (!upper_ok(aL)) {
+    // u* in [ub, w): ub is the upper plan's own next sample, admissible by invariance.
+    if (!upper_ok(ub) || ub > w) {
       ++stats_.conflicts;
-      return aL;
+      return ub;
     }
-    double lo = aL, hi = w;
+    double lo = ub, hi = w;
     for (int k = 0; k < kBisect; ++k) {
       const double mid = 0.5 * (lo + hi);
       (upper_ok(mid) ? lo : hi) = mid;
@@ -144,11 +193,11 @@ double AxisLimiter::clamp_admissible(double want) noexcept {
     }
     return lo;
   }
-  if (!lower_ok(aH)) {
+  if (!lower_ok(db) || db < w) {
     ++stats_.conflicts;
-    return aH;
+    return db;
   }
-  double lo = w, hi = aH;
+  double lo = w, hi = db;
   for (int k = 0; k < kBisect; ++k) {
     const double mid = 0.5 * (lo + hi);
     (lower_ok(mid) ? hi : lo) = mid;
@@ -188,6 +237,63 @@ double AxisLimiter::choose(double x_star, double v_star, bool velocity_only) noe
 }
 
 double AxisLimiter::brake() noexcept { return choose(x_, 0.0, true); }
+
+double AxisLimiter::up_brake() const noexcept {
+  // Move a toward -B by at most d (the upper plan's next sample).
+  return a_ > -lim_.b_max ? std::max(a_ - d_, -lim_.b_max) : std::min(a_ + d_, -lim_.b_max);
+}
+
+double AxisLimiter::down_brake() const noexcept {
+  return a_ < lim_.b_max ? std::min(a_ + d_, lim_.b_max) : std::max(a_ - d_, lim_.b_max);
+}
+
+double AxisLimiter::plan_brake() const noexcept {
+  if (v_ > 0.0) return up_brake();
+  if (v_ < 0.0) return down_brake();
+  return std::clamp(0.0, std::max(a_ - d_, -lim_.a_max), std::min(a_ + d_, lim_.a_max));
+}
+
+double AxisLimiter::path_offset(double alpha, double i) const noexcept {
+  const double v1 = v_ + alpha * T_;
+  const double x1 = x_ + v1 * T_;
+  // The plan stops at its peak; beyond the peak index the position is held at the peak.
+  if (v1 > 0.0 || (v1 == 0.0 && alpha > 0.0)) {
+    const double a2 = alpha > -lim_.b_max ? std::max(alpha - d_, -lim_.b_max)
+                                          : std::min(alpha + d_, -lim_.b_max);
+    const double peak = upper_plan_peak(x1, v1, a2, d_, lim_.b_max, T_).x;
+    return std::min(peak, upper_plan_x(x1, v1, a2, d_, lim_.b_max, T_, i)) - x1;
+  }
+  if (v1 < 0.0 || alpha < 0.0) {
+    const double a2 = alpha < lim_.b_max ? std::min(alpha + d_, lim_.b_max)
+                                         : std::max(alpha - d_, lim_.b_max);
+    const double peak = upper_plan_peak(-x1, -v1, -a2, d_, lim_.b_max, T_).x;
+    return -(std::min(peak, upper_plan_x(-x1, -v1, -a2, d_, lim_.b_max, T_, i)) + x1);
+  }
+  return 0.0;
+}
+
+double AxisLimiter::stop_samples(double alpha) const noexcept {
+  const double v1 = v_ + alpha * T_;
+  if (v1 >= 0.0) return upper_plan_stop_index(v1, alpha, d_, lim_.b_max, T_);
+  return upper_plan_stop_index(-v1, -alpha, d_, lim_.b_max, T_);
+}
+
+double AxisLimiter::stop_offset(double alpha) const noexcept {
+  // State after emitting alpha, then the plan in the direction of motion from there.
+  const double v1 = v_ + alpha * T_;
+  const double x1 = x_ + v1 * T_;
+  if (v1 > 0.0 || (v1 == 0.0 && alpha > 0.0)) {
+    const double a2 = alpha > -lim_.b_max ? std::max(alpha - d_, -lim_.b_max)
+                                          : std::min(alpha + d_, -lim_.b_max);
+    return std::max(0.0, upper_plan_peak(x1, v1, a2, d_, lim_.b_max, T_).x - x1);
+  }
+  if (v1 < 0.0 || alpha < 0.0) {
+    const double a2 = alpha < lim_.b_max ? std::min(alpha + d_, lim_.b_max)
+                                         : std::max(alpha - d_, lim_.b_max);
+    return -std::max(0.0, upper_plan_peak(-x1, -v1, -a2, d_, lim_.b_max, T_).x + x1);
+  }
+  return 0.0;
+}
 
 double AxisLimiter::apply(double alpha) noexcept {
   const double x_new = x_ + (v_ + alpha * T_) * T_;

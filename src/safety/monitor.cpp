@@ -11,8 +11,9 @@ constexpr double kRel = 1e-9;  // relative tolerance for floating-point rounding
 }
 
 SetpointMonitor::SetpointMonitor(const SafetyConfig& cfg, const kinematics::Stewart& kin,
-                                 bool check_workspace)
-    : cfg_(cfg), kin_(kin), check_ws_(check_workspace), T_(to_seconds(cfg.period_ns)) {
+                                 bool check_workspace, double leg_margin_tolerance_m)
+    : cfg_(cfg), kin_(kin), check_ws_(check_workspace), margin_tol_(leg_margin_tolerance_m),
+      T_(to_seconds(cfg.period_ns)) {
   const auto s = cfg_.settled.as_array();
   for (int i = 0; i < kDofCount; ++i) {
     ext_lo_[i] = std::min(cfg_.axis[i].x_lo, s[i]);
@@ -80,6 +81,7 @@ bool SetpointMonitor::observe(const SafetyOutput& out) noexcept {
   x_[1] = x_[0];
   x_[0] = x;
   // Leg space.
+  int intrusions_this = 0;
   const LegLengths ik = kin_.inverse(out.pose);
   for (int i = 0; i < kLegCount; ++i) {
     const double l = out.legs_m[i];
@@ -88,7 +90,13 @@ bool SetpointMonitor::observe(const SafetyOutput& out) noexcept {
     if (std::fabs(l - ik[i]) > 1e-9) violate("legs do not match IK of the pose", l - ik[i]);
     peaks_.leg_min = std::min(peaks_.leg_min, l);
     peaks_.leg_max = std::max(peaks_.leg_max, l);
-    if (l < cfg_.leg_lo_m - 1e-12 || l > cfg_.leg_hi_m + 1e-12) violate("leg outside stroke (with margin)", l);
+    const double intrusion = std::max(cfg_.leg_lo_m - l, l - cfg_.leg_hi_m);
+    if (intrusion > 1e-12) {
+      peaks_.leg_margin_intrusion_m = std::max(peaks_.leg_margin_intrusion_m, intrusion);
+      ++intrusions_this;
+      if (intrusion > margin_tol_) violate("leg outside stroke (with margin)", l);
+    }
+    if (l < kin_.config().leg_min_m || l > kin_.config().leg_max_m) violate("leg outside the physical stroke", l);
     const double u = (l - l_[0][i]) / T_;
     const double u1 = (l_[0][i] - l_[1][i]) / T_;
     const double acc = (u - u1) / T_;
@@ -97,6 +105,7 @@ bool SetpointMonitor::observe(const SafetyOutput& out) noexcept {
     if (std::fabs(u) > cfg_.leg_speed_max_m_s * (1 + kRel) + 1e-12) violate("leg speed above limit", u);
     if (std::fabs(acc) > cfg_.leg_accel_max_m_s2 * (1 + kRel) + 1e-8) violate("leg acceleration above limit", acc);
   }
+  if (intrusions_this) ++peaks_.leg_margin_intrusions;
   l_[1] = l_[0];
   l_[0] = out.legs_m;
   if (check_ws_) {

@@ -63,8 +63,9 @@ SafetyConfig build(const Node& root, const kinematics::PlatformConfig& pf) {
   for (int i = 0; i < 6; ++i) big[i] = acc[i] / Tn;
   const Node jn = pose.child("jerk");
   const auto jerk = read_block(jn, "_m_s3", "_deg_s3", big, 1e-1, 10.0);
+  const double brake_fraction = pose.number("brake_fraction", 0.05, 1.0);
   for (int i = 0; i < 6; ++i) {
-    c.axis[i] = AxisLimits{-disp[i], disp[i], vel[i], acc[i], jerk[i]};
+    c.axis[i] = AxisLimits{-disp[i], disp[i], vel[i], acc[i], jerk[i], brake_fraction * acc[i]};
     // Consistency (axis_limiter.hpp, invariance): the worst braking excursion must fit in
     // half of the box, else the upper and lower plans could exclude each other.
     const double e = worst_plan_excursion(c.axis[i], Tn);
@@ -84,7 +85,6 @@ SafetyConfig build(const Node& root, const kinematics::PlatformConfig& pf) {
   c.leg_hi_m = pf.leg_max_m - margin;
   c.leg_speed_max_m_s = legs.number("speed_max_m_s", 1e-3, pf.actuator.max_speed_m_s);
   c.leg_accel_max_m_s2 = legs.number("accel_max_m_s2", 1e-2, pf.actuator.max_accel_m_s2);
-  c.leg_brake_fraction = legs.number_or("brake_fraction", 0.5, 0.05, 1.0);
   c.check_workspace = legs.boolean_or("check_workspace", true);
 
   if (auto r = root.child_opt("ramps")) {
@@ -125,6 +125,33 @@ SafetyConfig build(const Node& root, const kinematics::PlatformConfig& pf) {
     if (!(l >= c.leg_lo_m && l <= c.leg_hi_m))
       legs.fail("stroke_margin_m", "the home pose is outside the usable stroke");
   }
+  // The braking plans (all axes at once at B = brake_fraction * A) must be within the legs'
+  // acceleration rating everywhere in the box: sampled on a 3^6 grid plus the settled pose,
+  // sum_j |dl_i/dq_j| B_j + 20 % for the velocity terms and the poses between grid points.
+  double worst = 0;
+  for (int g = 0; g <= 729; ++g) {
+    std::array<double, 6> q{};
+    if (g < 729) {
+      int r = g;
+      for (int i = 0; i < 6; ++i, r /= 3) q[i] = (r % 3 - 1) * c.axis[i].x_hi;
+    } else {
+      q = pf.settled_pose.as_array();
+    }
+    const PlatformPose qp = PlatformPose::from_array(q);
+    std::array<double, kLegCount> sum{};
+    for (int j = 0; j < 6; ++j) {
+      std::array<double, 6> e{};
+      e[j] = c.axis[j].b_max;
+      const LegLengths d = kin.leg_rates(qp, PlatformPose::from_array(e));
+      for (int i = 0; i < kLegCount; ++i) sum[i] += std::fabs(d[i]);
+    }
+    for (double v : sum) worst = std::max(worst, v);
+  }
+  if (!(1.2 * worst <= c.leg_accel_max_m_s2))
+    pose.fail("brake_fraction", "inconsistent: braking every axis at " + fmt(brake_fraction) +
+                                    " of its acceleration limit needs up to " + fmt(1.2 * worst) +
+                                    " m/s^2 of leg acceleration, above legs.accel_max_m_s2 = " +
+                                    fmt(c.leg_accel_max_m_s2) + "; lower brake_fraction");
   return c;
 }
 

@@ -67,6 +67,12 @@ Reaction reaction_of(Fault f) noexcept {
 }
 
 namespace {
+constexpr double kLookaheadMargin_m = 0.002;
+constexpr double kPathCheckBand_m = 0.03;  // check the braking path when a leg is this near an end
+constexpr int kPathPoints = 8;
+// Leg speed kept in reserve by the look-ahead: with the pose velocities falling, a leg's speed
+// can still grow a little while the Jacobian turns along the braking path (measured < 1.5 %).
+constexpr double kLookaheadSpeedReserve = 0.03;
 inline bool finite6(const PlatformPose& p) noexcept {
   return std::isfinite(p.x_m) && std::isfinite(p.y_m) && std::isfinite(p.z_m) &&
          std::isfinite(p.roll_rad) && std::isfinite(p.pitch_rad) && std::isfinite(p.yaw_rad);
@@ -83,6 +89,18 @@ SafetyLayer::SafetyLayer(const SafetyConfig& cfg, const kinematics::Stewart& kin
   for (int i = 0; i < kDofCount; ++i) {
     ax_[i].configure(cfg_.axis[i], T_);
     t_ramp_s_ = std::max(t_ramp_s_, 2.0 * cfg_.axis[i].a_max / cfg_.axis[i].j_max);
+  }
+  // Leg acceleration one pose jerk step can add: max_i sum_j |dl_i/dq_j| J_j T at home,
+  // times 1.5 for the rest of the workspace.
+  {
+    std::array<double, kLegCount> sum{};
+    for (int j = 0; j < kDofCount; ++j) {
+      std::array<double, kDofCount> e{};
+      e[j] = cfg_.axis[j].j_max * T_;
+      const LegLengths c = kin_.leg_rates(PlatformPose{}, PlatformPose::from_array(e));
+      for (int i = 0; i < kLegCount; ++i) sum[i] += std::fabs(c[i]);
+    }
+    leg_acc_reserve_ = 1.5 * *std::max_element(sum.begin(), sum.end());
   }
   reinit_from(cfg_.settled);
   out_.legs_m = legs_;
@@ -234,7 +252,7 @@ bool SafetyLayer::command(OperatorCommand c, time_ns now, const char** why) noex
               reason = "park: platform outside the safety box; move it by hand";
             } else {
               reinit_from(r.pose);
-              out_.span_start = true;
+              span_pending_ = true;
               enter(SafetyState::kParking);
               stop_done_ = true;
               start_ramp(cfg_.settled);
@@ -291,36 +309,66 @@ bool SafetyLayer::command(OperatorCommand c, time_ns now, const char** why) noex
   return false;
 }
 
-bool SafetyLayer::legs_ok(const std::array<double, kDofCount>& alpha, LegLengths& legs,
-                          PlatformPose& pose) const noexcept {
-  std::array<double, kDofCount> x{};
-  for (int i = 0; i < kDofCount; ++i)
+int SafetyLayer::legs_ok(const std::array<double, kDofCount>& alpha, LegLengths& legs,
+                         PlatformPose& pose, bool fallback) const noexcept {
+  std::array<double, kDofCount> x{}, xs{}, dv{};
+  for (int i = 0; i < kDofCount; ++i) {
     x[i] = ax_[i].x() + (ax_[i].v() + alpha[i] * T_) * T_;  // same expression as apply()
+    xs[i] = x[i] + ax_[i].stop_offset(alpha[i]);              // where the brake would stop
+    // Velocity still gained while the acceleration ramps to zero at full jerk.
+    dv[i] = alpha[i] * std::fabs(alpha[i]) / (2.0 * cfg_.axis[i].j_max) + 0.5 * alpha[i] * T_;
+  }
   pose = PlatformPose::from_array(x);
   legs = kin_.inverse(pose);
-  const double Ls = cfg_.leg_speed_max_m_s, La = cfg_.leg_accel_max_m_s2;
-  const double ab = cfg_.leg_brake_fraction * La;
-  bool ok = true;
+  const double Ls = cfg_.leg_speed_max_m_s;
+  // A candidate keeps one jerk step of leg acceleration in reserve for the brake after it.
+  const double La = fallback ? cfg_.leg_accel_max_m_s2 : cfg_.leg_accel_max_m_s2 - leg_acc_reserve_;
+  bool hard_only = false;
   for (int i = 0; i < kLegCount; ++i) {
     const double l = legs[i];
-    if (!std::isfinite(l) || l < cfg_.leg_lo_m || l > cfg_.leg_hi_m) return false;
+    if (!std::isfinite(l) || l < cfg_.leg_lo_m || l > cfg_.leg_hi_m) return 0;
     const double u = (l - legs_[i]) / T_;
     const double u_prev = (legs_[i] - legs_prev_[i]) / T_;
     const double acc = (u - u_prev) / T_;
-    const double au = std::fabs(u);
-    ok = ok && au <= Ls && std::fabs(acc) <= La;
-    // Look-ahead: room to stop (with the pose brake's jerk ramp) before the stroke ends.
-    const double reach = au * t_ramp_s_ + u * u / (2.0 * ab);
-    ok = ok && (u > 0.0 ? l + reach <= cfg_.leg_hi_m : l - reach >= cfg_.leg_lo_m);
-    const double growing = u > 0.0 ? std::max(0.0, acc) : std::max(0.0, -acc);
-    ok = ok && au + growing * t_ramp_s_ * 0.5 <= Ls;
+    if (std::fabs(u) > Ls || std::fabs(acc) > cfg_.leg_accel_max_m_s2) return 0;
+    if (std::fabs(acc) > La) hard_only = true;
   }
-  if (!ok) return false;
   if (cfg_.check_workspace) {
     const kinematics::WorkspaceCheck w = kin_.check(pose);
-    if (!w.cones_ok || !w.clearance_ok) return false;
+    if (!w.cones_ok || !w.clearance_ok) return 0;
   }
-  return true;
+  if (hard_only) return 1;
+  // Look-ahead 1: the legs where the pose-space brake would stop, inside the stroke by a path
+  // margin. Near the stroke ends the braking PATH is checked too: IK at 8 points of the axes'
+  // braking plans (each axis held once it has stopped); between points the leg length is
+  // smooth and the margin covers its curvature.
+  const double m = kLookaheadMargin_m;
+  const LegLengths ls = kin_.inverse(PlatformPose::from_array(xs));
+  double near = 1e9;
+  for (int i = 0; i < kLegCount; ++i) {
+    if (!(ls[i] >= cfg_.leg_lo_m + m && ls[i] <= cfg_.leg_hi_m - m)) return 1;
+    near = std::min({near, ls[i] - cfg_.leg_lo_m, cfg_.leg_hi_m - ls[i], legs[i] - cfg_.leg_lo_m,
+                     cfg_.leg_hi_m - legs[i]});
+  }
+  if (near < kPathCheckBand_m) {
+    double n_stop = 0;
+    for (int i = 0; i < kDofCount; ++i) n_stop = std::max(n_stop, ax_[i].stop_samples(alpha[i]));
+    for (int k = 1; k < kPathPoints; ++k) {
+      const double idx = std::ceil(n_stop * k / kPathPoints);
+      std::array<double, kDofCount> xp{};
+      for (int i = 0; i < kDofCount; ++i) xp[i] = x[i] + ax_[i].path_offset(alpha[i], idx);
+      const LegLengths lp = kin_.inverse(PlatformPose::from_array(xp));
+      for (int i = 0; i < kLegCount; ++i)
+        if (!(lp[i] >= cfg_.leg_lo_m + m && lp[i] <= cfg_.leg_hi_m - m)) return 1;
+    }
+  }
+  // Look-ahead 2: leg speed after the pose accelerations have ramped out.
+  const LegLengths du = kin_.leg_rates(pose, PlatformPose::from_array(dv));
+  for (int i = 0; i < kLegCount; ++i) {
+    const double u = (legs[i] - legs_[i]) / T_;
+    if (!(std::fabs(u + du[i]) <= (1.0 - kLookaheadSpeedReserve) * Ls)) return 1;
+  }
+  return 2;
 }
 
 void SafetyLayer::limit_and_emit(const std::array<double, kDofCount>& x_star,
@@ -336,24 +384,31 @@ void SafetyLayer::limit_and_emit(const std::array<double, kDofCount>& x_star,
   LegLengths legs{};
   PlatformPose pose{};
   bool scaled = false;
-  if (!legs_ok(alpha, legs, pose)) {
+  if (legs_ok(alpha, legs, pose, false) < 2) {
     scaled = true;
-    std::array<double, kDofCount> beta{};
-    for (int i = 0; i < kDofCount; ++i) beta[i] = ax_[i].brake();
-    LegLengths lb{};
-    PlatformPose pb{};
-    if (legs_ok(beta, lb, pb)) {
-      // Largest s in [0, 1] with G(β + s(α - β)); every such mix is pose-space admissible.
+    // Fallbacks, both pose-space admissible: the braking plans' samples, and the smooth stop.
+    std::array<double, kDofCount> b1{}, b2{};
+    for (int i = 0; i < kDofCount; ++i) {
+      b1[i] = ax_[i].plan_brake();
+      b2[i] = ax_[i].brake();
+    }
+    LegLengths l1{}, l2{};
+    PlatformPose p1{}, p2{};
+    const int g1 = legs_ok(b1, l1, p1, true);
+    const int g2 = g1 == 2 ? 0 : legs_ok(b2, l2, p2, true);
+    if (g1 == 2 || g2 == 2) {
+      // Largest s in [0, 1] with G(β + s(α - β)) fully met; every mix is pose-space admissible.
+      const auto& beta = g1 == 2 ? b1 : b2;
       double lo = 0.0, hi = 1.0;
-      LegLengths l_lo = lb;
-      PlatformPose p_lo = pb;
+      LegLengths l_lo = g1 == 2 ? l1 : l2;
+      PlatformPose p_lo = g1 == 2 ? p1 : p2;
       for (int k = 0; k < 10; ++k) {
         const double s = 0.5 * (lo + hi);
         std::array<double, kDofCount> mix{};
         for (int i = 0; i < kDofCount; ++i) mix[i] = beta[i] + s * (alpha[i] - beta[i]);
         LegLengths lm{};
         PlatformPose pm{};
-        if (legs_ok(mix, lm, pm)) {
+        if (legs_ok(mix, lm, pm, false) == 2) {
           lo = s;
           l_lo = lm;
           p_lo = pm;
@@ -364,10 +419,16 @@ void SafetyLayer::limit_and_emit(const std::array<double, kDofCount>& x_star,
       for (int i = 0; i < kDofCount; ++i) alpha[i] = beta[i] + lo * (alpha[i] - beta[i]);
       legs = l_lo;
       pose = p_lo;
+    } else if (g1 == 1 || g2 == 1) {
+      // This sample meets every leg limit; the look-ahead could not be met (counted).
+      alpha = g1 == 1 ? b1 : b2;
+      legs = g1 == 1 ? l1 : l2;
+      pose = g1 == 1 ? p1 : p2;
+      ++counters_.leg_lookahead_misses;
     } else {
-      alpha = beta;
-      legs = lb;
-      pose = pb;
+      alpha = b1;
+      legs = l1;
+      pose = p1;
       ++counters_.leg_fallback_failures;
       latch(Fault::kLegEnvelope, out_.now, 0);
     }
@@ -443,7 +504,8 @@ const SafetyOutput& SafetyLayer::step(const SafetyInput& in) noexcept {
   ++counters_.cycles;
   out_.cycle = counters_.cycles;
   out_.now = in.now;
-  const bool span_from_command = out_.span_start;  // set by command(park) from OFF
+  const bool span_from_command = span_pending_;  // set by command(park) from OFF
+  span_pending_ = false;
   out_.span_start = false;
 
   // 1. Clock and overruns.

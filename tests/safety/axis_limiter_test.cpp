@@ -11,11 +11,11 @@ using namespace wavecue::safety;
 
 namespace {
 constexpr double T = 1e-3;
-const AxisLimits kLin{-0.085, 0.085, 0.30, 4.903, 490.0};
-const AxisLimits kAng{-0.4363, 0.4363, 0.5236, 8.7266, 872.66};
+const AxisLimits kLin{-0.085, 0.085, 0.30, 4.903, 490.0, 2.4515};
+const AxisLimits kAng{-0.4363, 0.4363, 0.5236, 8.7266, 872.66, 4.3633};
 
-// The upper plan simulated sample by sample.
-PlanPeak brute(double x, double v, double alpha, double d, double A) {
+// The upper plan simulated sample by sample: a moves toward -B by at most d per sample.
+PlanPeak brute(double x, double v, double alpha, double d, double B) {
   PlanPeak p{-1e300, -1e300};
   double a = alpha;
   for (int i = 0; i < 100000; ++i) {
@@ -23,8 +23,8 @@ PlanPeak brute(double x, double v, double alpha, double d, double A) {
     x += v * T;
     p.x = std::max(p.x, x);
     p.v = std::max(p.v, v);
-    if (v <= 0 && a <= -A) break;
-    a = std::max(a - d, -A);
+    if (v <= 0 && a <= 0 && std::fabs(a + B) < 1e-12) break;
+    a = a > -B ? std::max(a - d, -B) : std::min(a + d, -B);
   }
   return p;
 }
@@ -37,10 +37,10 @@ TEST(AxisLimiter, ClosedFormPeaksMatchSimulation) {
     const double d = L.j_max * T;
     for (int k = 0; k < 20000; ++k) {
       const double x = u(rng) * L.x_hi, v = u(rng) * L.v_max * 1.5;
-      double alpha = u(rng) * L.a_max;
-      if (k % 10 == 0) alpha = -L.a_max;  // pure hold phase
-      const PlanPeak c = upper_plan_peak(x, v, alpha, d, L.a_max, T);
-      const PlanPeak b = brute(x, v, alpha, d, L.a_max);
+      double alpha = u(rng) * L.a_max;  // includes alpha < -B (ramp up to -B)
+      if (k % 10 == 0) alpha = -L.b_max;  // pure hold phase
+      const PlanPeak c = upper_plan_peak(x, v, alpha, d, L.b_max, T);
+      const PlanPeak b = brute(x, v, alpha, d, L.b_max);
       ASSERT_NEAR(c.x, b.x, 1e-12) << "x=" << x << " v=" << v << " alpha=" << alpha;
       ASSERT_NEAR(c.v, b.v, 1e-12) << "x=" << x << " v=" << v << " alpha=" << alpha;
     }

@@ -21,6 +21,7 @@ class Hostile {
     if (--left_ <= 0) {
       mode_ = pick(9);
       left_ = 1 + pick(600);
+      if (mode_ == 5) left_ = 1 + pick(40);  // stale: mostly short, sometimes a stale fault
       for (auto& a : amp_) a = uni() * 3.0;
       freq_ = 0.05 + 30.0 * uni() * uni();
     }
@@ -73,11 +74,11 @@ class Hostile {
 
   /// Random operator command (or none = -1).
   int command() {
-    const int r = pick(2000);
-    if (r < 8) return static_cast<int>(OperatorCommand::kEngage);
-    if (r < 10) return static_cast<int>(OperatorCommand::kPark);
-    if (r < 11) return static_cast<int>(OperatorCommand::kEstop);
-    if (r < 20) return static_cast<int>(OperatorCommand::kReset);
+    const int r = pick(100000);
+    if (r < 400) return static_cast<int>(OperatorCommand::kEngage);
+    if (r < 405) return static_cast<int>(OperatorCommand::kPark);
+    if (r < 407) return static_cast<int>(OperatorCommand::kEstop);
+    if (r < 900) return static_cast<int>(OperatorCommand::kReset);
     return -1;
   }
 

@@ -18,14 +18,15 @@ struct Rig {
   kinematics::Stewart kin{pf};
   SafetyConfig cfg = load_safety_file(default_safety_config_path(), pf);
   std::unique_ptr<SafetyLayer> layer = std::make_unique<SafetyLayer>(cfg, kin);
-  SetpointMonitor monitor{cfg, kin, false};
+  SetpointMonitor monitor;
   SafetyInput in{};
   std::array<LegLengths, kHistory> past{};  // emitted legs, ring
   std::int64_t n = 0;
   bool ideal_feedback = true;
   bool monitor_ok = true;
 
-  Rig() {
+  /// leg_margin_tol: see SetpointMonitor (0 = strict).
+  explicit Rig(double leg_margin_tol = 0.0) : monitor(cfg, kin, false, leg_margin_tol) {
     in.now = 1'000'000'000;
     in.have_feedback = true;
     in.leg_actual_m = kin.inverse(pf.settled_pose);

@@ -81,18 +81,36 @@ TEST(SafetyStates, PowerOnEngageFollowParkSettle) {
 TEST(SafetyStates, HugeStepAndNaNCueAreShapedNotPassed) {
   Rig r;
   ASSERT_TRUE(r.engage());
-  r.in.cue = PlatformPose{1e9, -1e9, 1e9, 100, -100, 1e300};
-  r.run(500);
-  const PlatformPose p = r.layer->output().pose;
-  EXPECT_NEAR(p.x_m, 0.085, 1e-4);
-  EXPECT_NEAR(p.y_m, -0.085, 1e-4);
-  EXPECT_NEAR(p.yaw_rad, deg_to_rad(30), 1e-3);
+  r.in.cue = PlatformPose{1e9, 0, 0, 0, 0, 0};
+  r.run(800);
+  EXPECT_NEAR(r.layer->output().pose.x_m, 0.085, 1e-6);  // single axis: reaches Table 1
+  r.in.cue = PlatformPose{0, 0, 0, 0, 0, -1e300};
+  r.run(1500);
+  EXPECT_NEAR(r.layer->output().pose.yaw_rad, -deg_to_rad(30), 1e-6);
   r.in.cue.x_m = std::nan("");
-  r.run(10);  // held: stays where it was, no fault yet (10 < stale_cycles)
+  r.run(10);  // held: no new valid cue, no fault yet (10 < stale_cycles)
   EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);
   EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
   EXPECT_GT(r.layer->counters().shaped_cycles, 0u);
   EXPECT_GT(r.layer->counters().invalid_cues, 0u);
+}
+
+TEST(SafetyStates, CornerCueStopsAtTheLegEnvelope) {
+  // Every axis at its Table-1 extreme at once is outside the legs' stroke: the leg-space
+  // limiter slows the pose down and stops it where a leg reaches its usable stroke.
+  Rig r;
+  ASSERT_TRUE(r.engage());
+  r.in.cue = PlatformPose{1e9, -1e9, 1e9, 100, -100, 1e300};
+  r.run(1500);
+  EXPECT_EQ(r.layer->state(), SafetyState::kEngaged);
+  double closest = 1;
+  for (double l : r.layer->output().legs_m)
+    closest = std::min({closest, l - r.cfg.leg_lo_m, r.cfg.leg_hi_m - l});
+  EXPECT_GE(closest, 0.0);
+  EXPECT_LT(closest, 2e-3);  // it got (nearly) to the stroke end
+  EXPECT_GT(r.layer->counters().leg_scaled_cycles, 0u);
+  EXPECT_EQ(r.layer->counters().leg_fallback_failures, 0u);
+  EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
 }
 
 TEST(SafetyStates, RefusedCommandsChangeNothing) {

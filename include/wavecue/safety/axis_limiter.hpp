@@ -18,17 +18,21 @@
 // POSITION AND VELOCITY: THE BRAKING PLAN (stopping distance, v² ≤ 2·A·(x_max - x), made exact
 // for the discrete, jerk-limited case). From a state (x, v) and a first acceleration α, the
 // UPPER braking plan is the sequence
-//     a_i = max(α - (i-1)·d, -A),   i = 1, 2, ...        (ramp down at full jerk, then hold -A)
-// i.e. "brake as hard as the jerk and acceleration limits allow". Its velocities
+//     a_i = max(α - (i-1)·d, -B),   i = 1, 2, ...        (ramp down at full jerk, then hold -B)
+// (if α < -B it ramps UP to -B instead: a_i = min(α + (i-1)·d, -B)), i.e. "brake at the
+// braking deceleration B ≤ A, reached as fast as the jerk limit allows". B < A keeps the
+// braking plans' leg accelerations inside the actuators' rating (safety_config.hpp) while the
+// cue may still use the full A. Its velocities
 //     v_i = v + T·Σ_{m≤i} a_m   are unimodal in i (a_i is non-increasing), and positions
 //     x_i = x + T·Σ_{m≤i} v_m   rise while v_i > 0 and fall after.
 // U(x, v, α) is true iff every sample of the plan has x_i ≤ x_hi and v_i ≤ V. Both peaks have
-// closed forms (below), so U costs O(1): with n = ⌈(α + A)/d⌉ ramp steps (n = 0 if α = -A),
+// closed forms (below), so U costs O(1): with n = ⌈(α + B)/d⌉ ramp steps (n = 0 if α = -B),
 //     v_i = v + T·(i·α - d·i(i-1)/2)                                   i ≤ n
 //     x_i = x + T·i·v + T²·(α·i(i+1)/2 - d·(i-1)i(i+1)/6)              i ≤ n
-//     v_{n+j} = v_n - j·A·T,   x_{n+j} = x_n + T·(j·v_n - A·T·j(j+1)/2)   j ≥ 0.
+//     v_{n+j} = v_n - j·B·T,   x_{n+j} = x_n + T·(j·v_n - B·T·j(j+1)/2)   j ≥ 0
+// (the ramp-up case has the same form with d → -d; all its a_i < 0, so its peak velocity is v_1).
 // Peak velocity: at i = ⌈α/d⌉ (last positive a_i), or i = 1 if α ≤ 0. Peak position: at the
-// last i with v_i > 0 — in the hold phase j* = ⌈v_n/(A·T)⌉ - 1 when v_n > 0, otherwise the
+// last i with v_i > 0 — in the hold phase j* = ⌈v_n/(B·T)⌉ - 1 when v_n > 0, otherwise the
 // larger root of the quadratic v_i = 0 in the ramp phase. The neighbours of each index found
 // are evaluated too (max taken), so a rounding error in ⌈·⌉ can only make U more cautious.
 // The LOWER plan and L(x, v, α) are the mirror image (x → -x, v → -v, α → -α, x_hi → -x_lo).
@@ -40,12 +44,12 @@
 // evaluations), and only when a side fails it bisects that side (12 steps, starting from the
 // side's own braking value, which is known admissible).
 //
-// INVARIANCE (proof sketch) Suppose after cycle k-1 the state is "safe": the upper plan that
-// starts with α = aL = max(a_{k-1} - d, -A) satisfies U. Choosing α = aL now emits exactly the
-// first sample of that plan; the plan from the new state is the remainder of the same sequence
-// (a_i = max(aL - (i-1)d, -A) is memoryless), so its peaks are maxima over a subset and U still
-// holds. Hence aL always satisfies U, aH always satisfies L, and by monotonicity u* ≥ aL and
-// l* ≤ aH. Both hold at once (l* ≤ u*) when one side's plan has room: the config check at load
+// INVARIANCE (proof sketch) Suppose after cycle k-1 the state is "safe": the upper plan whose
+// first sample is α_u = "a_{k-1} moved toward -B by at most d" satisfies U. Choosing α = α_u
+// now emits exactly the first sample of that plan; the plan from the new state is the
+// remainder of the same sequence (the rule "move a toward -B by at most d" is memoryless), so
+// its peaks are maxima over a subset and U still holds. α_u lies in [aL, aH]. Hence α_u always
+// satisfies U, α_l (toward +B) always satisfies L, and by monotonicity u* ≥ α_u, l* ≤ α_l. Both hold at once (l* ≤ u*) when one side's plan has room: the config check at load
 // requires each plan's worst excursion E (from |v| = V, a = A toward the limit, computed by the
 // same formulas) to be less than half the range, (x_hi - x_lo)/2 > E, so no state reachable
 // under one plan can make the opposite plan fail. If floating-point rounding ever produced an
@@ -78,6 +82,7 @@ struct AxisLimits {
   double v_max = 0;           // |first difference| / T
   double a_max = 0;           // |second difference| / T²
   double j_max = 0;           // |third difference| / T³
+  double b_max = 0;           // deceleration the braking plans assume (0 < b_max <= a_max)
 };
 
 /// Peaks of a braking plan (see header comment).
@@ -87,9 +92,15 @@ struct PlanPeak {
 };
 
 /// Peaks of the UPPER plan from (x, v) with first acceleration alpha, jerk step d = J·T,
-/// acceleration limit a_max, period T. Closed form (header comment). Inputs must be finite.
-PlanPeak upper_plan_peak(double x, double v, double alpha, double d, double a_max,
+/// braking deceleration b_max, period T. Closed form (header comment). Inputs must be finite.
+PlanPeak upper_plan_peak(double x, double v, double alpha, double d, double b_max,
                          double T) noexcept;
+
+/// Position of the upper plan's sample i (i = 0: x itself). Closed form.
+double upper_plan_x(double x, double v, double alpha, double d, double b_max, double T,
+                    double i) noexcept;
+/// Upper bound on the number of samples until the upper plan's velocity is <= 0.
+double upper_plan_stop_index(double v, double alpha, double d, double b_max, double T) noexcept;
 
 /// Largest excursion x_peak - x of the upper plan from the worst start (v = V, a = A); the
 /// config check requires it to be less than half of every box.
@@ -121,8 +132,20 @@ class AxisLimiter {
   double apply(double alpha) noexcept;
   /// What step() would choose, without emitting.
   double choose(double x_star, double v_star, bool velocity_only) noexcept;
-  /// Braking acceleration toward v = 0 that is admissible this cycle.
+  /// Braking acceleration toward v = 0 that is admissible this cycle (smooth stop law).
   double brake() noexcept;
+  /// The braking plans' own next samples (admissible by invariance): move a toward -B
+  /// (upper) or +B (lower) by at most J·T; plan_brake() picks the one against the motion.
+  double up_brake() const noexcept;
+  double down_brake() const noexcept;
+  double plan_brake() const noexcept;
+  /// Signed displacement from the state after emitting alpha to where the braking plan in the
+  /// direction of motion stops (the leg-space look-ahead evaluates IK there).
+  double stop_offset(double alpha) const noexcept;
+  /// Signed displacement after i further samples of that braking plan (held at its stop).
+  double path_offset(double alpha, double i) const noexcept;
+  /// An upper bound on the samples that braking plan takes to stop.
+  double stop_samples(double alpha) const noexcept;
 
   /// True if the state is inside the braking sets of a box [lo, hi] (both plans feasible).
   bool is_safe_in(double lo, double hi) const noexcept;

@@ -32,12 +32,18 @@ struct MonitorPeaks {
   double leg_speed = 0, leg_acc = 0;
   double leg_ik_error = 0;                     // max |legs - IK(pose)|
   double min_cone_margin_rad = 1e300, min_clearance_m = 1e300;
+  double leg_margin_intrusion_m = 0;           // deepest a leg went into its stroke margin
+  std::uint64_t leg_margin_intrusions = 0;     // cycles with any intrusion
 };
 
 class SetpointMonitor {
  public:
   /// check_workspace: also run Stewart::check() each cycle (cones, clearance; slower).
-  SetpointMonitor(const SafetyConfig& cfg, const kinematics::Stewart& kin, bool check_workspace);
+  /// leg_margin_tolerance_m: an intrusion into the stroke margin up to this depth is counted
+  /// and reported (peaks()) but not a violation; 0 = strict. Leaving the physical stroke is
+  /// always a violation.
+  SetpointMonitor(const SafetyConfig& cfg, const kinematics::Stewart& kin, bool check_workspace,
+                  double leg_margin_tolerance_m = 0.0);
 
   /// Consumes one cycle's output. Returns false if it violates any limit (the first violation
   /// is kept in what()).
@@ -56,6 +62,7 @@ class SetpointMonitor {
   SafetyConfig cfg_;
   const kinematics::Stewart& kin_;
   bool check_ws_;
+  double margin_tol_;
   double T_;
   std::array<double, kDofCount> ext_lo_{}, ext_hi_{};
   bool in_span_ = false;

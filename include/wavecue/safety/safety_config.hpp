@@ -30,13 +30,12 @@ struct SafetyConfig {
   std::string source;                    // file it came from
   time_ns period_ns = kNsPerMs;          // cycle period T the limits are measured at
   // Pose space, per Dof (kinematics::Dof order: surge, sway, heave, roll, pitch, yaw), SI.
-  std::array<AxisLimits, kDofCount> axis{};   // Table-1 box (symmetric), V, A, J
+  std::array<AxisLimits, kDofCount> axis{};   // Table-1 box (symmetric), V, A, J, B
   PlatformPose settled{};                // parked pose (from the platform config)
   // Leg space.
   double leg_lo_m = 0, leg_hi_m = 0;     // usable stroke (min + margin, max - margin)
   double leg_speed_max_m_s = 0;
   double leg_accel_max_m_s2 = 0;
-  double leg_brake_fraction = 0.5;       // share of leg_accel_max assumed for look-ahead braking
   bool check_workspace = true;           // also require Stewart::check() (cones, clearance)
   // Ramps (engage / park): quintic profile limited to these fractions of V, A, J.
   double ramp_fraction = 0.3;

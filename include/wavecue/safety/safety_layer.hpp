@@ -13,16 +13,21 @@
 //   3. pose space: each axis chooses its acceleration from its admissible interval
 //      (axis_limiter.hpp) -> candidate accelerations α_c (6)
 //   4. leg space: legs l = IK(pose(α)); accepted if G(α): stroke within [leg_lo, leg_hi],
-//      |l̇| ≤ Ls, |l̈| ≤ La (differences at T), the look-ahead
-//          l + |l̇|·t_r + l̇²/(2·f·La) ≤ leg_hi   (and the mirror at leg_lo),
-//          |l̇| + max(0, sgn(l̇)·l̈)·t_r/2 ≤ Ls,
-//      t_r = max_d 2·A_d/J_d (the longest jerk ramp of the pose brake), f = leg_brake_fraction,
+//      |l̇| ≤ Ls, |l̈| ≤ La - r (differences at T; r = the leg acceleration one pose jerk step
+//      can add, kept in reserve for the brake that may follow), and the look-ahead:
+//        - IK(q_stop) within the stroke, where q_stop is the pose at which every axis's
+//          braking plan (axis_limiter.hpp) started from the candidate state comes to rest;
+//        - |l̇ + J(q)·δq̇| ≤ Ls with δq̇_d = α_d·|α_d|/(2 J_d) + α_d·T/2, the velocity each axis
+//          still gains while its acceleration ramps out at full jerk;
 //      and the workspace check (cones, clearance). If G(α_c) fails, the step is scaled:
-//      α(s) = β + s·(α_c - β), where β (6) is each axis's admissible braking acceleration
-//      (toward v = 0). Each axis's admissible set is an interval, so every α(s), s ∈ [0, 1],
+//      α(s) = β + s·(α_c - β), where β (6) is each axis's braking-plan sample (plan_brake()).
+//      The braking plans are time-consistent, so q_stop of β is the q_stop already accepted
+//      the cycle before: the stroke look-ahead passes for β by construction. Each axis's admissible set is an interval, so every α(s), s ∈ [0, 1],
 //      keeps all pose-space guarantees; s is the largest passing value of a 10-step bisection.
-//      If even G(β) fails the fallback β is emitted (pose-space safe, and the most the legs can
-//      be helped), the cycle is counted and the LEG_ENVELOPE fault latches (controlled stop).
+//      If G(β) fails, the smooth stop β₂ (AxisLimiter::brake()) is tried the same way. If
+//      neither meets the look-ahead but one meets every leg limit for THIS sample, it is emitted
+//      and counted (leg_lookahead_misses). Only if neither meets the limits is β emitted
+//      (pose-space safe), counted, and the LEG_ENVELOPE fault latched (controlled stop).
 //      What is proved: pose space (axis_limiter.hpp). What is checked, not proved: that the
 //      brake β never needs more leg stroke than the look-ahead kept free; the property test,
 //      the fuzzer and the certification battery measure it (docs/safety.md).
@@ -130,7 +135,8 @@ struct SafetyCounters {
   std::uint64_t cycles = 0;
   std::uint64_t shaped_cycles = 0;
   std::uint64_t leg_scaled_cycles = 0;
-  std::uint64_t leg_fallback_failures = 0;  // G(β) failed (LEG_ENVELOPE latched)
+  std::uint64_t leg_lookahead_misses = 0;   // fallback met the limits but not the look-ahead
+  std::uint64_t leg_fallback_failures = 0;  // no fallback met the leg limits (LEG_ENVELOPE)
   std::uint64_t limiter_conflicts = 0;
   std::uint64_t invalid_cues = 0;
   std::uint64_t fk_checks = 0;
@@ -165,8 +171,9 @@ class SafetyLayer {
   void enter(SafetyState s) noexcept;
   void start_ramp(const PlatformPose& goal) noexcept;
   bool stopped() const noexcept;
-  bool legs_ok(const std::array<double, kDofCount>& alpha, LegLengths& legs,
-               PlatformPose& pose) const noexcept;
+  // 0: this sample breaks a leg limit; 1: it meets them, the look-ahead does not; 2: all met.
+  int legs_ok(const std::array<double, kDofCount>& alpha, LegLengths& legs, PlatformPose& pose,
+              bool fallback) const noexcept;
   void limit_and_emit(const std::array<double, kDofCount>& x_star,
                       const std::array<double, kDofCount>& v_star, bool velocity_only) noexcept;
   void hold_emit() noexcept;
@@ -178,12 +185,13 @@ class SafetyLayer {
   SafetyConfig cfg_;
   const kinematics::Stewart& kin_;
   double T_;
-  double t_ramp_s_;  // longest pose-brake jerk ramp, for the leg look-ahead
+  double t_ramp_s_;  // longest pose-brake jerk ramp
+  double leg_acc_reserve_ = 0;  // leg acceleration one pose jerk step can add
 
   SafetyState state_ = SafetyState::kOff;
   std::array<AxisLimiter, kDofCount> ax_{};
   bool extended_box_ = false;
-  bool enabled_prev_ = false;
+  bool span_pending_ = false;   // command(park) from OFF restarted the limiter
   bool stop_done_ = false;      // controlled stop finished (FAULT/ESTOP/PARKING)
   bool parked_ = false;         // FAULT: park ramp finished
 
