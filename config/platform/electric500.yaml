@@ -29,7 +29,7 @@ joints:
   platform_cone_max_deg: 40    # spherical joints at the platform
 
 singularity:
-  condition_max: 25            # home is ~4.6; see docs/kinematics.md
+  condition_max: 10            # home 1.99, <= 2.8 over the reachable pair grids
   # char_length_m defaults to the platform joint radius (0.40 m)
 
 settled_pose:                  # parked: lowered onto the end stops' margin, level

@@ -243,6 +243,7 @@ void run_workspace() {
   }
   const int n = std::clamp(g_opts.steps, 5, 201);
   json pairs = json::array();
+  double max_kappa = 0.0;  // over the reachable points of the pair grids
   for (int a = 0; a < 6; ++a)
     for (int b = a + 1; b < 6; ++b) {
       json grid = json::array();
@@ -253,7 +254,9 @@ void run_workspace() {
           std::array<double, 6> dir{};
           dir[a] = 2.0 * i / (n - 1) - 1.0;
           dir[b] = 2.0 * j / (n - 1) - 1.0;
-          const bool r = st.check(scaled(dir, 1.0)).reachable;
+          const kin::WorkspaceCheck w = st.check(scaled(dir, 1.0));
+          const bool r = w.reachable;
+          if (r) max_kappa = std::max(max_kappa, w.condition_number);
           reach += r ? 1 : 0;
           row.push_back(r ? 1 : 0);
         }
@@ -269,6 +272,8 @@ void run_workspace() {
            {"corners", corners},
            {"min_corner_fraction", worst_scale},
            {"steps", n},
+           {"home_condition_number", st.condition_number(PlatformPose{})},
+           {"max_condition_number_reachable_pairs", max_kappa},
            {"pairs", pairs}};
   std::cout << out.dump(1) << "\n";
 }

@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
 namespace wavecue::kinematics {
 
@@ -176,11 +176,16 @@ double Stewart::condition_number(const PlatformPose& q) const noexcept {
   if (!finite_pose(q)) return kInf;
   Matrix6d J = jacobian(q);
   J.rightCols<3>() /= cfg_.char_length_m;
-  const Eigen::JacobiSVD<Matrix6d> svd(J);
-  const Vector6d sv = svd.singularValues();
-  const double smin = sv[5];
-  if (!(smin > 0.0) || !std::isfinite(sv[0])) return kInf;
-  return sv[0] / smin;
+  // sigma_i^2 are the eigenvalues of J^T J (symmetric, 6x6): cheaper than an SVD (~5x here)
+  // and accurate while kappa^2 << 1/eps, i.e. up to kappa ~ 1e6; beyond that it reads +inf or
+  // a huge number, which is all a singularity test needs.
+  const Matrix6d JtJ = J.transpose() * J;
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> es(JtJ, Eigen::EigenvaluesOnly);
+  if (es.info() != Eigen::Success) return kInf;
+  const Vector6d ev = es.eigenvalues();  // ascending
+  const double lmin = ev[0], lmax = ev[5];
+  if (!(lmin > 0.0) || !std::isfinite(lmax)) return kInf;
+  return std::sqrt(lmax / lmin);
 }
 
 FkResult Stewart::forward(const LegLengths& legs, const PlatformPose& guess,

@@ -186,20 +186,34 @@ TEST(Stewart, InverseForwardRoundTripOnRandomReachablePoses) {
 
 TEST(Stewart, ForwardFromThePreviousPoseTracksAMotionInFewIterations) {
   const Stewart st(default_cfg());
-  PlatformPose prev{};
-  int worst = 0;
-  for (int k = 0; k <= 4000; ++k) {  // 4 s at 1 kHz of a large combined motion
-    const double t = k * 1e-3;
-    const PlatformPose q = pose_deg(0.06 * std::sin(2 * t), 0.05 * std::sin(3 * t),
-                                    0.07 * std::sin(1.3 * t), 20 * std::sin(2.1 * t),
-                                    22 * std::sin(1.7 * t), 25 * std::sin(0.9 * t));
-    const FkResult r = st.forward(st.inverse(q), prev);
-    ASSERT_TRUE(r.converged) << "t " << t;
-    EXPECT_LT(pose_error(q, r.pose).first, 1e-9);
-    worst = std::max(worst, r.iterations);
-    prev = r.pose;
+  // (a) The benchmark's trajectory: every DoF at 28 % of its limit at once, 120 s at 1 kHz.
+  // (b) A large combined motion (up to 0.07 m, 25 deg), 4 s at 1 kHz.
+  for (int traj = 0; traj < 2; ++traj) {
+    PlatformPose prev{};
+    int worst = 0;
+    const int steps = traj == 0 ? 120000 : 4000;
+    for (int k = 0; k <= steps; ++k) {
+      const double t = k * 1e-3;
+      const double s = 0.28;
+      const PlatformPose q =
+          traj == 0
+              ? PlatformPose{s * 0.085 * std::sin(2.0 * t), s * 0.085 * std::sin(3.1 * t),
+                             s * 0.085 * std::sin(1.3 * t), s * deg_to_rad(25) * std::sin(2.3 * t),
+                             s * deg_to_rad(25) * std::sin(1.7 * t),
+                             s * deg_to_rad(30) * std::sin(0.9 * t)}
+              : pose_deg(0.06 * std::sin(2 * t), 0.05 * std::sin(3 * t), 0.07 * std::sin(1.3 * t),
+                         20 * std::sin(2.1 * t), 22 * std::sin(1.7 * t), 25 * std::sin(0.9 * t));
+      if (traj == 0 && k % 10 == 0) {
+        ASSERT_TRUE(st.check(q).reachable) << "t " << t;
+      }
+      const FkResult r = st.forward(st.inverse(q), prev);
+      ASSERT_TRUE(r.converged) << "trajectory " << traj << " t " << t;
+      ASSERT_LT(pose_error(q, r.pose).first, 1e-9);
+      worst = std::max(worst, r.iterations);
+      prev = r.pose;
+    }
+    EXPECT_LE(worst, 3) << "trajectory " << traj;
   }
-  EXPECT_LE(worst, 3);
 }
 
 // FK from a poor guess at 25 deg: either the true pose, or converged == false. Never a

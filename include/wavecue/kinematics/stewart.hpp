@@ -19,7 +19,8 @@
 //
 // SINGULARITY MEASURE  κ = σ_max/σ_min of J·diag(1, 1, 1, 1/L, 1/L, 1/L) (L = char_length_m,
 // default the platform joint radius), which makes all six columns metres per metre so κ does
-// not depend on the choice of angle unit. κ → ∞ at a singular pose.
+// not depend on the choice of angle unit. κ → ∞ at a singular pose. Computed as
+// sqrt(λ_max/λ_min) of Jsᵀ·Js (self-adjoint eigen solver, fixed size).
 //
 // FORWARD (Newton-Raphson, as LinuxCNC genhexkins but with the rotation-correct step)
 //   state (p, R), start from the guess (normally the previous pose), target lengths L_i:

@@ -3,6 +3,7 @@
 // (`allocs` counter; must read 0).
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 
 #include "alloc_counter.hpp"
@@ -19,12 +20,15 @@ const Stewart& platform() {
   return st;
 }
 
-// A 1 kHz trajectory of large combined motion (poses change every call, as in the loop).
+// A 1 kHz trajectory of combined motion inside the workspace: every DoF at 28 % of its
+// Table 1 limit at once (the box corners at 29 % are all reachable, docs/kinematics.md), with
+// incommensurate frequencies; tests/kinematics checks every pose of it is reachable.
 PlatformPose pose_at(int k) {
-  const double t = (k % 100000) * 1e-3;
-  return {0.06 * std::sin(2 * t), 0.05 * std::sin(3 * t), 0.07 * std::sin(1.3 * t),
-          deg_to_rad(20) * std::sin(2.1 * t), deg_to_rad(22) * std::sin(1.7 * t),
-          deg_to_rad(25) * std::sin(0.9 * t)};
+  const double t = (k % 120000) * 1e-3;
+  const double s = 0.28;
+  return {s * 0.085 * std::sin(2.0 * t), s * 0.085 * std::sin(3.1 * t),
+          s * 0.085 * std::sin(1.3 * t), s * deg_to_rad(25) * std::sin(2.3 * t),
+          s * deg_to_rad(25) * std::sin(1.7 * t), s * deg_to_rad(30) * std::sin(0.9 * t)};
 }
 
 void report_allocs(benchmark::State& state, const test::AllocationCounter& c) {
@@ -56,19 +60,23 @@ void BM_LegRates(benchmark::State& state) {
 }
 BENCHMARK(BM_LegRates);
 
-// FK as the controller uses it: from the previous cycle's pose (1 ms earlier).
+// FK as the controller uses it: from the previous cycle's pose (1 ms earlier). The targets
+// are precomputed so the timed loop holds only forward().
 void BM_ForwardFromPrevious(benchmark::State& state) {
   const Stewart& st = platform();
-  int k = 1;
+  constexpr int kN = 4096;
+  static std::array<LegLengths, kN> legs;
+  static std::array<PlatformPose, kN> prev;
+  for (int i = 0; i < kN; ++i) {
+    legs[i] = st.inverse(pose_at(7 * i + 1));  // spread over the trajectory
+    prev[i] = pose_at(7 * i);
+  }
+  int k = 0;
   long iters = 0, fails = 0;
   test::AllocationCounter c;
   for (auto _ : state) {
-    state.PauseTiming();
-    const LegLengths l = st.inverse(pose_at(k));
-    const PlatformPose prev = pose_at(k - 1);
-    ++k;
-    state.ResumeTiming();
-    FkResult r = st.forward(l, prev);
+    const int i = k++ & (kN - 1);
+    FkResult r = st.forward(legs[i], prev[i]);
     benchmark::DoNotOptimize(r);
     iters += r.iterations;
     fails += r.converged ? 0 : 1;
