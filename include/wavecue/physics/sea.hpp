@@ -32,6 +32,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -220,6 +221,38 @@ class CompositeSea final : public Sea {
   std::shared_ptr<const Sea> base_;
   std::array<std::shared_ptr<const SeaDisturbance>, kMaxDisturbances> disturbances_{};
   std::size_t count_ = 0;
+};
+
+/// A moving grid of sea samples with bilinear interpolation: lets the boat model evaluate the
+/// (costly) wave sum at a few hundred nodes per step instead of at every cube. The patch is a
+/// rectangle of nx x ny nodes, spacing `spacing_m`, centred at (cx, cy) with its first axis at
+/// `heading_rad` from north (x_W) - normally the boat's position and heading, so a 7 m x 3 m
+/// footprint needs ~36 x 16 nodes at 0.2 m. update() evaluates the sea at the nodes (height,
+/// slopes, velocities); interpolate() returns bilinear values at any points, clamping points
+/// outside the patch to its edge and counting them. Interpolation error for a wave of length L
+/// at spacing d: |d eta| <= A (pi d / L)^2 / 2 (e.g. 0.8 % of A at d = 0.2 m, L = 10 m).
+/// update() and interpolate() are noexcept and allocation-free; storage is sized at construction.
+class SeaPatch {
+ public:
+  /// Throws std::invalid_argument unless 2 <= nx, ny, nx*ny <= 65536 and spacing > 0.
+  SeaPatch(std::size_t nx, std::size_t ny, double spacing_m);
+  void update(const Sea& sea, double cx_W, double cy_W, double heading_rad, time_ns t) noexcept;
+  /// Fills every non-null output (eta_m required). Returns the number of points outside.
+  std::size_t interpolate(const SeaPoints& points, const SeaSamples& out) const noexcept;
+  std::size_t nx() const noexcept { return nx_; }
+  std::size_t ny() const noexcept { return ny_; }
+  double spacing_m() const noexcept { return d_; }
+  /// Node positions and samples (row-major, index = iy * nx + ix), for plots and tests.
+  const double* node_x() const noexcept { return x_.data(); }
+  const double* node_y() const noexcept { return y_.data(); }
+  const double* node_eta() const noexcept { return f_[0].data(); }
+
+ private:
+  std::size_t nx_, ny_;
+  double d_;
+  double cx_ = 0.0, cy_ = 0.0, c_ = 1.0, s_ = 0.0;
+  std::vector<double> x_, y_;
+  std::array<std::vector<double>, 6> f_;  // eta, sx, sy, vx, vy, vz
 };
 
 /// Reads a `sea:` mapping (config/sea/*.yaml; keys in docs/sea_hull.md). Throws

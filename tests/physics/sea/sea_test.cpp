@@ -322,3 +322,46 @@ TEST(SeaConfig, BadInputNamesFileAndKey) {
   expect_error("ncomp.yaml", "sea:\n  model: gerstner\n  state: {spectrum: jonswap, hs_m: 1, components: 65}\n",
                "components");
 }
+
+TEST(SeaPatch, InterpolatesTheSeaWithinTheBilinearBound) {
+  const GerstnerSea sea = GerstnerSea::from_state({Spectrum::Jonswap, 1.5, 6.0, 3.3, 0.3, 6.0, 32, 4, 0.5, 0.6, 3.0});
+  SeaPatch patch(36, 16, 0.2);
+  const time_ns t = 7 * kNsPerS;
+  const double heading = deg_to_rad(35.0);
+  std::vector<double> x, y;
+  for (double u = -3.4; u <= 3.4; u += 0.13)
+    for (double v = -1.4; v <= 1.4; v += 0.11) {
+      x.push_back(50.0 + std::cos(heading) * u - std::sin(heading) * v);
+      y.push_back(-20.0 + std::sin(heading) * u + std::cos(heading) * v);
+    }
+  x.push_back(500.0);  // one point far outside: clamped and counted
+  y.push_back(0.0);
+  const std::size_t n = x.size();
+  std::vector<double> eta(n), sx(n), sy(n), vz(n);
+  std::size_t outside = 0;
+  {
+    test::AllocationCounter alloc;
+    patch.update(sea, 50.0, -20.0, heading, t);
+    outside = patch.interpolate({n, x.data(), y.data()}, {eta.data(), sx.data(), sy.data(), nullptr, nullptr, vz.data()});
+    EXPECT_EQ(alloc.allocations(), 0u);
+  }
+  EXPECT_EQ(outside, 1u);
+  // Bound: sum_i A_i (pi d / L_i)^2 / 2 (plus the slope analogue with an extra k).
+  double bound = 0.0, sbound = 0.0;
+  for (const auto& c : sea.components()) {
+    const double k = std::hypot(c.kx_rad_m, c.ky_rad_m);
+    const double e = c.amplitude_m * std::pow(k * 0.2 / 2.0, 2) / 2.0;
+    bound += e;
+    sbound += e * k;
+  }
+  double max_err = 0.0, max_serr = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const SeaPoint p = sea.sample(x[i], y[i], t);
+    max_err = std::max(max_err, std::abs(p.eta_m - eta[i]));
+    max_serr = std::max({max_serr, std::abs(p.deta_dx - sx[i]), std::abs(p.deta_dy - sy[i])});
+  }
+  EXPECT_LT(max_err, 2.0 * bound);
+  EXPECT_LT(max_serr, 2.0 * sbound + 0.02);  // slopes of a Gerstner surface: crests sharper than sine
+  EXPECT_GT(max_err, 0.0);
+  std::printf("patch 36x16 @0.2 m: max |d eta| %.4f m (bound %.4f), max |d slope| %.4f\n", max_err, bound, max_serr);
+}
