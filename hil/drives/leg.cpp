@@ -132,10 +132,14 @@ void Leg::enter_fault(std::uint16_t code, time_ns /*now*/) noexcept {
   send_emcy(code);
 }
 
-void Leg::quick_stop_self(std::uint16_t code, time_ns /*now*/) noexcept {
+void Leg::quick_stop_self(std::uint16_t code, time_ns now) noexcept {
   if (state_ != DriveState::kOperationEnabled) return;
   state_ = DriveState::kQuickStopActive;
   ++c_.watchdog_trips;
+  self_stop_ = SelfStop{};
+  self_stop_.trip_ns = now;
+  self_stop_.stroke_at_trip_m = s_;
+  self_stop_.velocity_at_trip_m_s = v_;
   send_emcy(code);
 }
 
@@ -306,6 +310,13 @@ void Leg::physics(double dt) noexcept {
   v_ += a * dt;
   s_ += v_ * dt;
   a_ = a;
+  if (self_stop_.trip_ns >= 0 && self_stop_.standstill_ns < 0) {
+    self_stop_.max_decel_m_s2 = std::max(self_stop_.max_decel_m_s2, std::abs(a));
+    if (std::abs(v_) < 1e-9) {
+      self_stop_.standstill_ns = sim_time_;
+      self_stop_.stroke_at_standstill_m = s_;
+    }
+  }
   if (s_ < 0.0 || s_ > p_.stroke_m) {
     const double impact = std::abs(v_);
     s_ = std::clamp(s_, 0.0, p_.stroke_m);

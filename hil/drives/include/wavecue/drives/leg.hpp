@@ -121,6 +121,17 @@ class Leg {
   std::int8_t mode() const noexcept { return mode_; }
   bool configured_for_csp() const noexcept;
 
+  /// What happened at the last quick stop the drive made on its own (watchdog): for the
+  /// "controller killed" tests. Times are -1 until it happened.
+  struct SelfStop {
+    time_ns trip_ns = -1;        // when the watchdog tripped
+    double stroke_at_trip_m = 0, velocity_at_trip_m_s = 0;
+    time_ns standstill_ns = -1;  // when the leg stood still afterwards
+    double stroke_at_standstill_m = 0;
+    double max_decel_m_s2 = 0;   // largest |a| between trip and standstill
+  };
+  const SelfStop& self_stop() const noexcept { return self_stop_; }
+
  private:
   void advance(time_ns now) noexcept;
   void physics(double dt) noexcept;
@@ -193,6 +204,7 @@ class Leg {
   std::array<Frame, 32> outq_{};
   std::size_t outn_ = 0;
   LegCounters c_;
+  SelfStop self_stop_;
 };
 
 }  // namespace wavecue::drives

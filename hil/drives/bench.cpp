@@ -1,0 +1,305 @@
+// `wavecue drives`: six emulated legs on SocketCAN (see bench.hpp).
+#include "wavecue/drives/bench.hpp"
+
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "wavecue/can/socket.hpp"
+#include "wavecue/config/node.hpp"
+
+namespace wavecue::drives {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+time_ns mono_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<time_ns>(ts.tv_sec) * kNsPerS + ts.tv_nsec;
+}
+
+const char* injection_name(Injection i) {
+  switch (i) {
+    case Injection::kSilentHeartbeat: return "silent_heartbeat";
+    case Injection::kDriveFault: return "fault";
+    case Injection::kLoseFrames: return "lose_frames";
+    case Injection::kBusOff: return "bus_off";
+    case Injection::kGarbage: return "garbage";
+    case Injection::kJam: return "jam";
+    case Injection::kClear: return "clear";
+    case Injection::kNone: break;
+  }
+  return "none";
+}
+
+double parse_number(const std::string& s) {
+  std::size_t pos = 0;
+  const double v = s.rfind("0x", 0) == 0 ? static_cast<double>(std::stoul(s, &pos, 16))
+                                         : std::stod(s, &pos);
+  if (pos != s.size()) throw std::runtime_error("not a number: '" + s + "'");
+  return v;
+}
+
+}  // namespace
+
+Injection injection_from_name(const std::string& n) {
+  for (Injection i : {Injection::kSilentHeartbeat, Injection::kDriveFault, Injection::kLoseFrames,
+                      Injection::kBusOff, Injection::kGarbage, Injection::kJam, Injection::kClear})
+    if (n == injection_name(i)) return i;
+  throw std::runtime_error("unknown injection '" + n +
+                           "' (silent_heartbeat, fault, lose_frames, bus_off, garbage, jam, clear)");
+}
+
+InjectionEvent parse_injection(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+  if (parts.size() < 3 || parts.size() > 5)
+    throw std::runtime_error("--inject '" + text + "': want T_MS:LEG:KIND[:PARAM[:DURATION_MS]]");
+  try {
+    InjectionEvent e;
+    e.at = static_cast<time_ns>(parse_number(parts[0]) * 1e6);
+    e.leg = static_cast<int>(parse_number(parts[1]));
+    if (e.leg < 0 || e.leg >= kLegCount) throw std::runtime_error("leg must be 0..5");
+    e.what = injection_from_name(parts[2]);
+    if (parts.size() > 3) e.param = parse_number(parts[3]);
+    if (parts.size() > 4) e.duration = static_cast<time_ns>(parse_number(parts[4]) * 1e6);
+    return e;
+  } catch (const std::exception& ex) {
+    throw std::runtime_error("--inject '" + text + "': " + ex.what());
+  }
+}
+
+bool parse_control(const std::string& text, InjectionEvent& out) noexcept {
+  try {
+    std::stringstream ss(text);
+    std::string leg, kind, param, dur;
+    ss >> leg >> kind >> param >> dur;
+    if (kind.empty()) return false;
+    std::string spec = "0:" + leg + ":" + kind;
+    if (!param.empty()) spec += ":" + param;
+    if (!dur.empty()) spec += ":" + dur;
+    out = parse_injection(spec);
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+LegsConfig load_legs_config(const std::string& path) {
+  const auto root = config::Node::load_file(path);
+  LegsConfig c;
+  const auto l = root.child("leg");
+  LegParams& p = c.leg;
+  p.stroke_m = l.number("stroke_m", 0.01, 2.0);
+  p.bandwidth_hz = l.number("bandwidth_hz", 0.1, 200.0);
+  p.speed_bandwidth_hz = l.number("speed_bandwidth_hz", 1.0, 2000.0);
+  p.max_speed_m_s = l.number("max_speed_m_s", 0.01, 5.0);
+  p.max_accel_m_s2 = l.number("max_accel_m_s2", 0.1, 200.0);
+  p.quick_stop_decel_m_s2 = l.number("quick_stop_decel_m_s2", 0.1, 200.0);
+  p.brake_decel_m_s2 = l.number("brake_decel_m_s2", 0.1, 500.0);
+  p.end_stop_fault_speed_m_s = l.number("end_stop_fault_speed_m_s", 0.0, 5.0);
+  p.soft_limit_margin_m = l.number("soft_limit_margin_m", 0.0, 0.1);
+  p.watchdog_ms = l.number("watchdog_ms", 1.0, 1000.0);
+  p.step_s = l.number("step_s", 1e-5, 1e-3);
+  if (2 * p.soft_limit_margin_m >= p.stroke_m)
+    l.fail("soft_limit_margin_m", "leaves no stroke between the software limits");
+  const auto init = root.numbers("initial_stroke_m", kLegCount, kLegCount, 0.0, p.stroke_m);
+  for (std::size_t i = 0; i < kLegCount; ++i) c.initial_stroke_m[i] = init[i];
+  for (const auto& n : root.items("inject", 0, 64)) {
+    InjectionEvent e;
+    e.at = static_cast<time_ns>(n.number("at_ms", 0, 1e7) * 1e6);
+    e.leg = static_cast<int>(n.integer("leg", 0, kLegCount - 1));
+    try {
+      e.what = injection_from_name(n.text("kind"));
+    } catch (const std::exception& ex) {
+      n.fail("kind", ex.what());
+    }
+    e.param = n.number_or("param", 0, 0, 65535);
+    e.duration = static_cast<time_ns>(n.number_or("duration_ms", 0, 0, 1e7) * 1e6);
+    c.inject.push_back(e);
+  }
+  root.finish();
+  return c;
+}
+
+int run_drives(const DrivesOptions& o) {
+  const canopen::Layout& L = o.layout;
+  const std::size_t nbus = L.buses.size();
+  std::vector<std::unique_ptr<can::CanSocket>> socks;
+  for (std::size_t b = 0; b < nbus; ++b) {
+    can::Options opt;
+    opt.fd = L.buses[b].fd ? can::FdMode::required : can::FdMode::auto_;
+    opt.max_batch = 64;
+    const std::string name = b < o.ifaces.size() ? o.ifaces[b] : L.buses[b].name;
+    socks.push_back(can::CanSocket::open(name, opt));
+  }
+  const time_ns period = o.period_override_ns > 0 ? o.period_override_ns : L.cycle_period_ns;
+  std::vector<Leg> legs;
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    LegParams p = o.legs.leg;
+    const auto& bus = L.buses[L.bus_of_leg[i]];
+    p.fd = bus.fd;
+    p.brs = bus.brs;
+    p.initial_stroke_m = o.legs.initial_stroke_m[i];
+    p.watchdog_ms = std::max(p.watchdog_ms, 4.0 * static_cast<double>(period) / 1e6);
+    legs.emplace_back(L.node_ids[i], p);
+  }
+  int ctl = -1;
+  if (!o.control_path.empty()) {
+    ctl = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    sockaddr_un a{};
+    a.sun_family = AF_UNIX;
+    std::snprintf(a.sun_path, sizeof a.sun_path, "%s", o.control_path.c_str());
+    ::unlink(o.control_path.c_str());
+    if (ctl < 0 || ::bind(ctl, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0)
+      throw std::runtime_error("drives: cannot bind control socket " + o.control_path + ": " +
+                               std::strerror(errno));
+  }
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
+  std::vector<InjectionEvent> schedule = o.legs.inject;
+  std::vector<bool> fired(schedule.size(), false);
+  std::uint64_t injections = 0, bad_control = 0;
+
+  const time_ns t0 = mono_now();
+  for (auto& l : legs) l.power_on(t0);
+  std::vector<canopen::FrameList<128>> out(nbus);
+  std::array<can::Frame, 64> rx{};
+  std::vector<pollfd> pfd;
+  for (auto& s : socks) pfd.push_back(pollfd{s->native_handle(), POLLIN, 0});
+  if (ctl >= 0) pfd.push_back(pollfd{ctl, POLLIN, 0});
+  time_ns next_tick = t0;
+  std::uint64_t loops = 0;
+  while (!g_stop) {
+    time_ns now = mono_now();
+    if (o.duration_s > 0 && now - t0 > static_cast<time_ns>(o.duration_s * 1e9)) break;
+    const time_ns wait = std::max<time_ns>(0, next_tick - now);
+    ::poll(pfd.data(), pfd.size(), static_cast<int>((wait + kNsPerMs - 1) / kNsPerMs));
+    now = mono_now();
+    ++loops;
+    for (std::size_t k = 0; k < schedule.size(); ++k)
+      if (!fired[k] && now - t0 >= schedule[k].at) {
+        fired[k] = true;
+        legs[static_cast<std::size_t>(schedule[k].leg)].inject(schedule[k].what, now,
+                                                               schedule[k].param, schedule[k].duration);
+        ++injections;
+      }
+    if (ctl >= 0) {
+      char buf[256];
+      for (int k = 0; k < 16; ++k) {
+        const ssize_t n = ::recv(ctl, buf, sizeof buf - 1, 0);
+        if (n <= 0) break;
+        buf[n] = 0;
+        InjectionEvent e;
+        if (parse_control(buf, e)) {
+          legs[static_cast<std::size_t>(e.leg)].inject(e.what, now, e.param, e.duration);
+          ++injections;
+        } else {
+          ++bad_control;
+          std::fprintf(stderr, "drives: bad control message '%s'\n", buf);
+        }
+      }
+    }
+    for (std::size_t b = 0; b < nbus; ++b) {
+      for (int round = 0; round < 8; ++round) {
+        const int n = socks[b]->receive(rx.data(), static_cast<int>(rx.size()));
+        if (n <= 0) break;
+        for (int i = 0; i < n; ++i) {
+          const can::Frame& f = rx[static_cast<std::size_t>(i)];
+          const time_ns t = f.rx_time != 0 ? f.rx_time : now;
+          for (std::size_t leg = 0; leg < kLegCount; ++leg)
+            if (L.bus_of_leg[leg] == b) legs[leg].on_frame(f, t);
+        }
+        if (n < static_cast<int>(rx.size())) break;
+      }
+    }
+    for (auto& ol : out) ol.clear();
+    for (std::size_t leg = 0; leg < kLegCount; ++leg) legs[leg].step(now, out[L.bus_of_leg[leg]]);
+    for (std::size_t b = 0; b < nbus; ++b) {
+      std::size_t done = 0;
+      while (done < out[b].count) {
+        const int n = static_cast<int>(std::min<std::size_t>(64, out[b].count - done));
+        const int sent = socks[b]->send(out[b].frames.data() + done, n);
+        if (sent <= 0) break;
+        done += static_cast<std::size_t>(sent);
+      }
+    }
+    if (now >= next_tick) next_tick = now + o.tick_ns;
+  }
+
+  nlohmann::json j;
+  j["layout"] = L.name;
+  j["period_us"] = period / kNsPerUs;
+  j["run_s"] = to_seconds(mono_now() - t0);
+  j["loops"] = loops;
+  j["injections"] = injections;
+  j["bad_control_messages"] = bad_control;
+  for (std::size_t i = 0; i < kLegCount; ++i) {
+    const Leg& l = legs[i];
+    const auto& c = l.counters();
+    const auto& ss = l.self_stop();
+    nlohmann::json g;
+    g["node"] = l.node();
+    g["state"] = canopen::to_string(l.state());
+    g["nmt"] = static_cast<int>(l.nmt());
+    g["length_m"] = l.length_m();
+    g["stroke_m"] = l.stroke_m();
+    g["velocity_m_s"] = l.velocity_m_s();
+    g["last_emcy"] = l.last_emcy();
+    g["watchdog_ms"] = l.params().watchdog_ms;
+    g["quick_stop_decel_m_s2"] = l.params().quick_stop_decel_m_s2;
+    g["counters"] = {{"rx", c.rx_frames}, {"tx", c.tx_frames}, {"rx_bad", c.rx_bad},
+                     {"rx_dropped", c.rx_dropped}, {"tx_dropped", c.tx_dropped},
+                     {"syncs", c.syncs}, {"rpdos", c.rpdos}, {"sdo", c.sdo_requests},
+                     {"sdo_aborts", c.sdo_aborts}, {"emcy", c.emcy_sent},
+                     {"watchdog_trips", c.watchdog_trips}, {"garbage_sent", c.garbage_sent},
+                     {"tx_overflow", c.tx_overflow}};
+    if (ss.trip_ns >= 0) {
+      g["self_stop"] = {{"trip_s", to_seconds(ss.trip_ns - t0)},
+                        {"stroke_at_trip_m", ss.stroke_at_trip_m},
+                        {"velocity_at_trip_m_s", ss.velocity_at_trip_m_s},
+                        {"standstill_after_s", ss.standstill_ns >= 0 ? to_seconds(ss.standstill_ns - ss.trip_ns) : -1.0},
+                        {"travel_after_trip_m", ss.stroke_at_standstill_m - ss.stroke_at_trip_m},
+                        {"max_decel_m_s2", ss.max_decel_m_s2}};
+    }
+    j["legs"].push_back(g);
+  }
+  for (std::size_t b = 0; b < nbus; ++b) {
+    const auto st = socks[b]->stats();
+    j["buses"].push_back({{"iface", socks[b]->interface_name()}, {"tx_frames", st.tx_frames},
+                          {"tx_enobufs", st.tx_enobufs}, {"rx_frames", st.rx_frames},
+                          {"rx_kernel_drops", st.rx_kernel_drops}});
+  }
+  const std::string text = j.dump(2);
+  if (o.summary_path.empty()) {
+    std::printf("%s\n", text.c_str());
+  } else {
+    std::ofstream f(o.summary_path);
+    f << text << "\n";
+  }
+  if (ctl >= 0) {
+    ::close(ctl);
+    ::unlink(o.control_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace wavecue::drives

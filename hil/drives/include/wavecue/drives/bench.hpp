@@ -1,0 +1,57 @@
+#pragma once
+// The six emulated legs as a process on SocketCAN (`wavecue drives`): one CanSocket per bus,
+// a poll() loop that feeds received frames to the legs of that bus, steps every leg and
+// sends what they produced in one sendmmsg() per bus.
+//
+// Fault injection by command, three ways:
+//   --inject T_MS:LEG:KIND[:PARAM[:DURATION_MS]]   a schedule (ms after start)
+//   --control PATH   a UNIX datagram socket; each datagram "LEG KIND [PARAM [DURATION_MS]]"
+//   config: the `inject:` list of config/can/legs.yaml
+// KIND: silent_heartbeat | fault | lose_frames | bus_off | garbage | jam | clear
+// (PARAM: fault = EMCY code, lose_frames = fraction 0..1; DURATION_MS: bus_off).
+// On SIGTERM/SIGINT (or after --duration-s) it writes a JSON summary (--summary FILE).
+#include <string>
+#include <vector>
+
+#include "wavecue/canopen/layout.hpp"
+#include "wavecue/drives/leg.hpp"
+
+namespace wavecue::drives {
+
+struct InjectionEvent {
+  time_ns at = 0;  // since start
+  int leg = 0;
+  Injection what = Injection::kNone;
+  double param = 0;
+  time_ns duration = 0;
+};
+
+/// "T_MS:LEG:KIND[:PARAM[:DURATION_MS]]" (schedule) — throws std::runtime_error if malformed.
+InjectionEvent parse_injection(const std::string& text);
+/// "LEG KIND [PARAM [DURATION_MS]]" (control socket); returns false if malformed.
+bool parse_control(const std::string& text, InjectionEvent& out) noexcept;
+Injection injection_from_name(const std::string& name);  // throws on unknown names
+
+struct LegsConfig {
+  LegParams leg;                       // applied to all six, then per-leg initial strokes
+  std::array<double, kLegCount> initial_stroke_m{};
+  std::vector<InjectionEvent> inject;
+};
+/// config/can/legs.yaml (validated; unknown keys refused).
+LegsConfig load_legs_config(const std::string& path);
+
+struct DrivesOptions {
+  canopen::Layout layout;
+  std::vector<std::string> ifaces;     // per bus; empty = layout names
+  LegsConfig legs;
+  time_ns period_override_ns = 0;      // the master's (stretched) cycle, for the watchdog
+  double duration_s = 0;               // 0 = until SIGTERM/SIGINT
+  std::string summary_path;            // JSON summary at exit ("" = stdout)
+  std::string control_path;            // UNIX datagram control socket ("" = none)
+  time_ns tick_ns = kNsPerMs;          // leg stepping when the bus is quiet
+};
+
+/// Runs until a signal or the duration; returns 0 (throws on open errors).
+int run_drives(const DrivesOptions& o);
+
+}  // namespace wavecue::drives
