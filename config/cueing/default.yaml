@@ -4,17 +4,20 @@
 # pitch, yaw.
 washout:
   sample_period_s: 0.001
-  scale:
-    specific_force:          # acts on f - (0, 0, -g): gravity is never scaled
-      gain: [0.5, 0.5, 0.4]
+  scale:                     # y = limit * tanh(gain * u / limit), per axis
+    translational:           # on a_F = R_FP f_H + g_F (zero at rest), axes x y z of F
+      gain: [0.45, 0.5, 0.25]
       limit_m_s2: [2.5, 2.5, 3.0]
+    tilt:                    # on f_H,x and f_H,y (tilt coordination)
+      gain: [0.45, 0.5]
+      limit_m_s2: [2.5, 2.5]
     angular_rate:
       gain: [1.0, 1.0, 0.6]
       limit_deg_s: [40.0, 40.0, 30.0]
   translational:             # s^2/(s^2 + 2 zeta wn s + wn^2) * s/(s + wb), then 1/s^2
-    hp_wn_rad_s: [3.0, 3.0, 3.0]
-    hp_zeta: [1.0, 1.0, 1.0]
-    return_wb_rad_s: [0.5, 0.5, 0.5]
+    hp_wn_rad_s: [3.5, 3.0, 1.0]
+    hp_zeta: [1.0, 1.0, 0.7]
+    return_wb_rad_s: [0.5, 0.5, 0.1]
   rotational:                # s^2/(s^2 + 2 zeta wn s + wn^2) on Euler rates, then 1/s
     hp_wn_rad_s: [0.3, 0.3, 0.5]
     hp_zeta: [1.0, 1.0, 1.0]
@@ -22,7 +25,7 @@ washout:
     lp_wn_rad_s: 3.0
     lp_zeta: 1.0
     max_deg: 15.0
-    rate_max_deg_s: 3.0
+    rate_max_deg_s: 2.5         # below the 3.0 deg/s roll canal threshold (docs)
     accel_max_deg_s2: 20.0
   limits:                    # Table 1: flags kPoseBeyondLimits (no clipping here)
     translation_m: 0.085

@@ -16,16 +16,20 @@ WashoutConfig parse_washout(const config::Node& w) {
   c.sample_period_s = w.number("sample_period_s", 1e-4, 0.01);
 
   const auto scale = w.child("scale");
-  const auto sf = scale.child("specific_force");
-  const auto sf_gain = sf.vec<3>("gain", 0.0, 2.0);
-  const auto sf_lim = sf.vec<3>("limit_m_s2", 0.01, 50.0);
+  const auto st = scale.child("translational");
+  const auto st_gain = st.vec<3>("gain", 0.0, 2.0);
+  const auto st_lim = st.vec<3>("limit_m_s2", 0.01, 50.0);
+  const auto sl = scale.child("tilt");
+  const auto sl_gain = sl.vec<2>("gain", 0.0, 2.0);
+  const auto sl_lim = sl.vec<2>("limit_m_s2", 0.01, 50.0);
   const auto ar = scale.child("angular_rate");
   const auto ar_gain = ar.vec<3>("gain", 0.0, 2.0);
   const auto ar_lim = deg3(ar.vec<3>("limit_deg_s", 0.1, 500.0));
   for (std::size_t i = 0; i < 3; ++i) {
-    c.specific_force[i] = {sf_gain[i], sf_lim[i]};
+    c.translational_scale[i] = {st_gain[i], st_lim[i]};
     c.angular_rate[i] = {ar_gain[i], ar_lim[i]};
   }
+  for (std::size_t i = 0; i < 2; ++i) c.tilt_scale[i] = {sl_gain[i], sl_lim[i]};
 
   const auto tr = w.child("translational");
   const auto t_wn = tr.vec<3>("hp_wn_rad_s", 0.05, 50.0);

@@ -69,7 +69,6 @@ void ClassicalWashout::reset() noexcept {
   pose_ = {};
   prev_pose_ = {};
   in_ = WashoutInternals{};
-  in_.f_s_H = {0.0, 0.0, -kG};
   in_.f_P_P = {0.0, 0.0, -kG};
   status_ = kWashoutOk;
 }
@@ -90,37 +89,34 @@ PlatformPose ClassicalWashout::step(const MotionCue& cue) noexcept {
     ++counters_.rejected_inputs;
   }
 
-  // ---- scale and soft-limit, about rest (gravity is never scaled) ----
-  const std::array<double, 3> f0{0.0, 0.0, -kG};
-  std::array<double, 3> fs{}, ws{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    fs[i] = f0[i] + soft_limit(cfg_.specific_force[i], last_f_[i] - f0[i]);
-    ws[i] = soft_limit(cfg_.angular_rate[i], last_w_[i]);
-  }
-  in_.f_s_H = fs;
-  in_.w_s_H = ws;
-
-  // ---- translational: into F with the platform's attitude, add gravity there ----
+  // ---- translational: into F with the platform's attitude, add gravity there, scale ----
   const double phi = prev_pose_.roll_rad, theta = prev_pose_.pitch_rad, psi = prev_pose_.yaw_rad;
   const Rot R = rot_zyx(phi, theta, psi);
-  std::array<double, 3> a{};
-  for (std::size_t i = 0; i < 3; ++i)
-    a[i] = R.m[i][0] * fs[0] + R.m[i][1] * fs[1] + R.m[i][2] * fs[2];
+  const auto& f = last_f_;
+  std::array<double, 3> a{}, as{};
+  for (std::size_t i = 0; i < 3; ++i) a[i] = R.m[i][0] * f[0] + R.m[i][1] * f[1] + R.m[i][2] * f[2];
   a[2] += kG;
-  in_.a_F = a;
   std::array<double, 3> p{};
   for (std::size_t i = 0; i < 3; ++i) {
-    in_.a_hp_F[i] = t_hp_ret_[i].step(t_hp_[i].step(a[i]));
-    p[i] = t_pos_ret_[i].step(t_pos_[i].step(a[i]));
+    as[i] = soft_limit(cfg_.translational_scale[i], a[i]);
+    in_.a_hp_F[i] = t_hp_ret_[i].step(t_hp_[i].step(as[i]));
+    p[i] = t_pos_ret_[i].step(t_pos_[i].step(as[i]));
   }
+  in_.a_F = a;
+  in_.a_s_F = as;
   in_.p_hp_F = p;
+
+  std::array<double, 3> ws{};
+  for (std::size_t i = 0; i < 3; ++i) ws[i] = soft_limit(cfg_.angular_rate[i], last_w_[i]);
+  in_.w_s_H = ws;
 
   // ---- tilt coordination ----
   const double smax = std::sin(cfg_.tilt.max_rad);
   const double amax = cfg_.tilt.accel_max_rad_s2, vmax = cfg_.tilt.rate_max_rad_s;
   // index 0 = roll (from f_y), 1 = pitch (from f_x)
-  const double flp_x = tilt_lp_[0].step(fs[0]);
-  const double flp_y = tilt_lp_[1].step(fs[1]);
+  in_.f_t_H = {soft_limit(cfg_.tilt_scale[0], f[0]), soft_limit(cfg_.tilt_scale[1], f[1])};
+  const double flp_x = tilt_lp_[0].step(in_.f_t_H[0]);
+  const double flp_y = tilt_lp_[1].step(in_.f_t_H[1]);
   in_.f_lp_H = {flp_x, flp_y};
   const double arg[2] = {-flp_y / kG, flp_x / kG};
   for (std::size_t k = 0; k < 2; ++k) {

@@ -53,10 +53,13 @@ struct PoseLimits {
 
 struct WashoutConfig {
   double sample_period_s = 0.001;  // fixed step T of step(); 1 kHz
-  // Per-channel scaling and soft limit of the INPUTS, per axis x, y, z of H.
-  // Specific force: applied to the deviation from rest, f - (0, 0, -g), m/s^2.
-  std::array<ScaleLimit, 3> specific_force{};
-  // Angular velocity w_WH_H (p, q, r), rad/s.
+  // Per-channel scaling and soft limit (washout.hpp shows where each acts):
+  // translational channel, per axis x, y, z of F: on the acceleration demand
+  // a_F = R_FP f_H + g_F (zero at rest), m/s^2.
+  std::array<ScaleLimit, 3> translational_scale{};
+  // tilt channel, per axis x, y of H: on f_H,x and f_H,y (zero at rest), m/s^2.
+  std::array<ScaleLimit, 2> tilt_scale{};
+  // rotational channel: on the angular velocity w_WH_H (p, q, r), rad/s.
   std::array<ScaleLimit, 3> angular_rate{};
   std::array<TranslationalAxis, 3> translational{};
   std::array<RotationalAxis, 3> rotational{};

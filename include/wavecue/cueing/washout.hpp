@@ -8,34 +8,35 @@
 //
 // Block diagram (per step; beta_P = pose angles of the previous step):
 //
-//   f_H --(-f0)--> scale/limit --(+f0)--> f_s --R_FP(beta_P)--> (+g_F) --> a_F --> HP_t --> a_hp
-//     |                                     |                                      |  1/s^2
-//     |                                     +--> LP_tilt (x, y) --> asin(./g) -->   v
-//     |                                          rate/accel limit --> tilt        p_F (x,y,z)
+//   f_H --R_FP(beta_P)--> (+g_F) --> a_F --> scale/limit --> HP_t --> a_hp --1/s^2--> p_F (x,y,z)
+//    |
+//    +--(x, y)--> scale/limit --> LP_tilt --> asin(./g) --> rate/accel limit --> tilt (roll, pitch)
+//
 //   w_H --> scale/limit --> w_s --T(phi,theta)--> Euler rate --> HP_r --> 1/s --> beta_hp
 //                                                     roll  = beta_hp,phi   + tilt_phi
 //                                                     pitch = beta_hp,theta + tilt_theta
 //                                                     yaw   = beta_hp,psi
 //
-//  f0 = (0, 0, -g): scaling and limiting act on the deviation from rest, so gravity is never
-//  scaled. g_F = (0, 0, +g) (NED, down). The specific force is first taken into the platform
-//  base frame with the platform's own attitude, then gravity is added in that inertial frame:
-//      a_F = R_FP(beta_P) f_s + g_F,
-//  so a resting boat (f_s = f0, beta_P = 0) demands a_F = 0, and whatever part of f_s the
-//  platform's tilt already renders through gravity is not demanded again from the translation
-//  (Reid & Nahon's L_IS(beta_s)). beta_P is that of the previous step (one step, 1 ms, delay;
-//  avoids an algebraic loop).
+// GRAVITY  g_F = (0, 0, +g) (NED, down). The boat's specific force is taken into the platform
+//  base frame F with the platform's OWN attitude and gravity is added there:
+//      a_F = R_FP(beta_P) f_H + g_F.
+//  a_F is the acceleration the translation still has to supply: zero for a resting boat on a
+//  level platform, and zero for a boat that only pitches or rolls while the platform follows it
+//  (the attitude renders the gravity component f_H carries). Scaling acts on a_F, never on g.
+//  (Subtracting (0,0,-g) in the boat's axes instead -- the defect BRIEF.md lists -- would
+//  demand surge and sway from every wave's pitch and roll.) This is Reid & Nahon's L_IS(beta_s)
+//  with beta_P of the previous step (one step, 1 ms, delay; no algebraic loop).
 //
 // Scale/limit, per axis:     y = L tanh(k u / L)                         (config.hpp)
 // Translational high-pass, per axis of F:
 //      HP_t(s) = s^2 / (s^2 + 2 zeta wn s + wn^2) * [ s / (s + wb) ]   ([..] if wb > 0)
-//  position  p(s) = HP_t(s) / s^2 a_F(s) = [s/(s+wb)] / (s^2 + 2 zeta wn s + wn^2) a_F(s)
+//  position  p(s) = HP_t(s) / s^2 a_s(s) = [s/(s+wb)] / (s^2 + 2 zeta wn s + wn^2) a_s(s)
 //  With wb > 0 (3rd order) a sustained acceleration step returns p to 0; with wb = 0 a step
 //  leaves p at a_step / wn^2.
 // Tilt coordination, per axis x (pitch) and y (roll):
 //      LP(s) = wn^2 / (s^2 + 2 zeta wn s + wn^2)
-//      pitch_target = +asin(clamp(LP f_s,x / g, +-sin(tilt_max)))
-//      roll_target  = -asin(clamp(LP f_s,y / g, +-sin(tilt_max)))
+//      pitch_target = +asin(clamp(LP f_t,x / g, +-sin(tilt_max)))   f_t = scale/limit(f_H,x|y)
+//      roll_target  = -asin(clamp(LP f_t,y / g, +-sin(tilt_max)))
 //  Sign: a platform pitched nose-up by theta reads f_x = +g sin(theta) (the seat back pushes the
 //  driver forward, as in a forward acceleration); a platform rolled starboard-down by phi reads
 //  f_y = -g sin(phi). So a forward acceleration pitches the seat back (nose up), and the
@@ -88,12 +89,13 @@ enum WashoutStatus : std::uint32_t {
 
 /// Channel internals of the last step, for logs, plots and tests. F = platform base frame.
 struct WashoutInternals {
-  std::array<double, 3> f_s_H{};        // scaled+limited specific force (includes -g), m/s^2
-  std::array<double, 3> w_s_H{};        // scaled+limited angular velocity, rad/s
-  std::array<double, 3> a_F{};          // R_FP f_s + g_F: acceleration demand, m/s^2
+  std::array<double, 3> a_F{};          // R_FP f_H + g_F: acceleration demand, m/s^2
+  std::array<double, 3> a_s_F{};        // a_F scaled + limited, m/s^2
+  std::array<double, 2> f_t_H{};        // f_H,x and f_H,y scaled + limited for tilt, m/s^2
+  std::array<double, 3> w_s_H{};        // scaled + limited angular velocity, rad/s
   std::array<double, 3> a_hp_F{};       // high-passed translational acceleration, m/s^2
   std::array<double, 3> p_hp_F{};       // translational displacement, m
-  std::array<double, 2> f_lp_H{};       // low-passed f_s,x and f_s,y, m/s^2
+  std::array<double, 2> f_lp_H{};       // low-passed f_t,x and f_t,y, m/s^2
   std::array<double, 2> tilt_target_rad{};  // roll, pitch from asin before rate limiting
   std::array<double, 2> tilt_rad{};         // roll, pitch tilt after rate limiting
   std::array<double, 2> tilt_rate_rad_s{};  // its rate

@@ -1,0 +1,6 @@
+wavecue_test(cueing_filters_test SOURCES filters_test.cpp DEPS wavecue::cueing)
+wavecue_test(cueing_washout_test SOURCES washout_test.cpp
+  DEPS wavecue::cueing wavecue_alloc_counter)
+wavecue_test(cueing_config_test SOURCES config_test.cpp csv_test.cpp DEPS wavecue::cueing)
+wavecue_test(cueing_evaluate_test SOURCES evaluate_test.cpp
+  DEPS wavecue::cueing wavecue_alloc_counter)

@@ -1,0 +1,89 @@
+#include "wavecue/cueing/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "wavecue/config/node.hpp"
+#include "wavecue/core/conventions.hpp"
+
+using namespace wavecue;
+using namespace wavecue::cueing;
+
+namespace {
+
+std::string shipped_text() {
+  std::ifstream f("config/cueing/default.yaml");
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+CueingConfig parse_text(const std::string& text) {
+  const auto root = config::Node::load_string(text, "test.yaml");
+  auto c = parse_cueing(root);
+  root.finish();
+  return c;
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) s.replace(pos, from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+TEST(CueingConfig, ShippedDefaultLoadsWithUnitsConverted) {
+  const auto c = load_cueing_file("config/cueing/default.yaml");
+  EXPECT_DOUBLE_EQ(c.washout.sample_period_s, 0.001);
+  EXPECT_NEAR(c.washout.tilt.rate_max_rad_s, deg_to_rad(2.5), 1e-15);
+  EXPECT_NEAR(c.washout.limits.roll_rad, deg_to_rad(25), 1e-15);
+  EXPECT_NEAR(c.washout.limits.yaw_rad, deg_to_rad(30), 1e-15);
+  EXPECT_DOUBLE_EQ(c.washout.limits.translation_m, 0.085);
+  EXPECT_NEAR(c.evaluation.angular_rate_threshold_rad_s[0], deg_to_rad(3.0), 1e-15);
+  EXPECT_DOUBLE_EQ(c.vestibular.canal_tau_l_s[2], 10.2);
+  // Tilt rate below the lowest canal threshold of the evaluation (docs/cueing.md).
+  EXPECT_LT(c.washout.tilt.rate_max_rad_s, c.evaluation.angular_rate_threshold_rad_s[0]);
+}
+
+TEST(CueingConfig, UnknownKeyIsRefused) {
+  const auto text = replace(shipped_text(), "  sample_period_s: 0.001",
+                            "  sample_period_s: 0.001\n  sample_perod_s: 0.002");
+  try {
+    parse_text(text);
+    FAIL() << "accepted an unknown key";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample_perod_s"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CueingConfig, OutOfRangeValuesAreRefusedWithTheKey) {
+  const std::pair<std::string, std::string> bad[] = {
+      {"rate_max_deg_s: 2.5", "rate_max_deg_s: 45"},
+      {"hp_wn_rad_s: [3.5, 3.0, 1.0]", "hp_wn_rad_s: [3.5, -3.0, 1.0]"},
+      {"hp_wn_rad_s: [3.5, 3.0, 1.0]", "hp_wn_rad_s: [3.5, 3.0]"},
+      {"limit_m_s2: [2.5, 2.5, 3.0]", "limit_m_s2: [2.5, 0.0, 3.0]"},
+      {"sample_period_s: 0.001", "sample_period_s: .nan"},
+      {"otolith_gain: 0.4", "otolith_gain: lots"},
+  };
+  for (const auto& [from, to] : bad) {
+    const auto text = replace(shipped_text(), from, to);
+    EXPECT_THROW(parse_text(text), config::ConfigError) << to;
+  }
+}
+
+TEST(CueingConfig, TiltBeyondPlatformLimitIsRefused) {
+  auto text = replace(shipped_text(), "max_deg: 15.0", "max_deg: 28.0");
+  try {
+    parse_text(text);
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_deg"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CueingConfig, MissingFileIsAClearError) {
+  EXPECT_THROW(load_cueing_file("config/cueing/does_not_exist.yaml"), config::ConfigError);
+}
