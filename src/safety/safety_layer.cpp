@@ -342,11 +342,18 @@ int SafetyLayer::legs_ok(const std::array<double, kDofCount>& alpha, LegLengths&
   // margin. Near the stroke ends the braking PATH is checked too: IK at 8 points of the axes'
   // braking plans (each axis held once it has stopped); between points the leg length is
   // smooth and the margin covers its curvature.
+  // A leg already inside the margin band (it cannot have left the stroke) may stay there or
+  // move out, but not go deeper: otherwise a platform resting in the band could never move.
   const double m = kLookaheadMargin_m;
+  std::array<double, kLegCount> blo{}, bhi{};
+  for (int i = 0; i < kLegCount; ++i) {
+    bhi[i] = std::max(cfg_.leg_hi_m - m, std::min(cfg_.leg_hi_m, legs_[i]));
+    blo[i] = std::min(cfg_.leg_lo_m + m, std::max(cfg_.leg_lo_m, legs_[i]));
+  }
   const LegLengths ls = kin_.inverse(PlatformPose::from_array(xs));
   double near = 1e9;
   for (int i = 0; i < kLegCount; ++i) {
-    if (!(ls[i] >= cfg_.leg_lo_m + m && ls[i] <= cfg_.leg_hi_m - m)) return 1;
+    if (!(ls[i] >= blo[i] && ls[i] <= bhi[i])) return 1;
     near = std::min({near, ls[i] - cfg_.leg_lo_m, cfg_.leg_hi_m - ls[i], legs[i] - cfg_.leg_lo_m,
                      cfg_.leg_hi_m - legs[i]});
   }
@@ -359,7 +366,7 @@ int SafetyLayer::legs_ok(const std::array<double, kDofCount>& alpha, LegLengths&
       for (int i = 0; i < kDofCount; ++i) xp[i] = x[i] + ax_[i].path_offset(alpha[i], idx);
       const LegLengths lp = kin_.inverse(PlatformPose::from_array(xp));
       for (int i = 0; i < kLegCount; ++i)
-        if (!(lp[i] >= cfg_.leg_lo_m + m && lp[i] <= cfg_.leg_hi_m - m)) return 1;
+        if (!(lp[i] >= blo[i] && lp[i] <= bhi[i])) return 1;
     }
   }
   // Look-ahead 2: leg speed after the pose accelerations have ramped out.
@@ -420,15 +427,17 @@ void SafetyLayer::limit_and_emit(const std::array<double, kDofCount>& x_star,
       legs = l_lo;
       pose = p_lo;
     } else if (g1 == 1 || g2 == 1) {
-      // This sample meets every leg limit; the look-ahead could not be met (counted).
-      alpha = g1 == 1 ? b1 : b2;
-      legs = g1 == 1 ? l1 : l2;
-      pose = g1 == 1 ? p1 : p2;
+      // This sample meets every leg limit; the look-ahead could not be met (counted). The
+      // smooth stop is preferred: it comes to rest, the plan samples alone can chatter at v = 0.
+      alpha = g2 == 1 ? b2 : b1;
+      legs = g2 == 1 ? l2 : l1;
+      pose = g2 == 1 ? p2 : p1;
       ++counters_.leg_lookahead_misses;
     } else {
-      alpha = b1;
-      legs = l1;
-      pose = p1;
+      alpha = b2;
+      legs = l2;
+      pose = p2;
+      if (g1 == 2) legs_ok(b2, legs, pose, true);  // (g2 not evaluated when g1 == 2)
       ++counters_.leg_fallback_failures;
       latch(Fault::kLegEnvelope, out_.now, 0);
     }

@@ -18,11 +18,10 @@ struct Tally {
 };
 
 void hostile_run(std::uint64_t seed, int cycles, Tally& tally) {
-  // Leg-space look-ahead is checked, not proved (safety_layer.hpp): intrusions into the 10 mm
-  // stroke margin up to 0.25 mm are tolerated here, counted and printed (measured: <= 0.11 mm,
-  // docs/safety.md); deeper ones, leaving the physical stroke, and every pose-space limit
-  // (box, velocity, acceleration, jerk) and leg speed / acceleration are strict.
-  test::Rig r(2.5e-4);
+  // Strict: every pose-space limit (box, velocity, acceleration, jerk as differences of the
+  // emitted samples), legs = IK(pose), stroke WITH margin, leg speed and acceleration. (The
+  // leg-space look-ahead is checked, not proved: safety_layer.hpp.)
+  test::Rig r;
   test::Hostile h(seed);
   std::int64_t fault_left = 0, fb_left = 0, ovr_left = 0;
   for (std::int64_t k = 0; k < cycles; ++k) {
@@ -67,6 +66,7 @@ void hostile_run(std::uint64_t seed, int cycles, Tally& tally) {
       << "seed " << seed << ": first violation at cycle " << r.monitor.first_violation_cycle()
       << ": " << r.monitor.first_violation() << " (" << r.monitor.first_violation_value() << ")";
   EXPECT_EQ(r.layer->counters().limiter_conflicts, 0u);
+  EXPECT_EQ(r.layer->counters().leg_fallback_failures, 0u);
   const auto& p = r.monitor.peaks();
   std::printf("seed %llu: %llu cycles, engaged %llu, fault %llu, estop %llu | shaped %llu, "
               "leg-scaled %llu, leg fallback failures %llu | peak acc roll %.1f deg/s2, heave "
