@@ -8,6 +8,7 @@
 #include <random>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "alloc_counter.hpp"
 #include "wavecue/kinematics/platform_config.hpp"
@@ -253,6 +254,45 @@ TEST(Stewart, ForwardFromPoorGuessesConvergesToTheTruthOrSaysItDidNot) {
     EXPECT_GT(ok, 200);  // most such guesses do converge
     std::printf("poor guesses: %d converged to the truth, %d reported not converged\n", ok,
                 refused);
+  }
+}
+
+// The reason for the rotation step: genhexkins' update (angular Newton step added straight to
+// roll-pitch-yaw) is not a Newton step away from zero attitude, so it converges only
+// linearly there. Same J, same tolerance, no step clamp in either.
+TEST(Stewart, RotationStepConvergesFasterThanAnEulerAngleStep) {
+  const Stewart st(default_cfg());
+  auto euler_fk = [&](const LegLengths& L, PlatformPose q) {
+    for (int it = 0; it < 100; ++it) {
+      const LegLengths l = st.inverse(q);
+      Vector6d r;
+      double m = 0;
+      for (int i = 0; i < kLegCount; ++i) {
+        r[i] = l[i] - L[i];
+        m = std::max(m, std::abs(r[i]));
+      }
+      if (m < 1e-11) return it;
+      const Vector6d d = Eigen::FullPivLU<Matrix6d>(st.jacobian(q)).solve(-r);
+      q.x_m += d[0], q.y_m += d[1], q.z_m += d[2];
+      q.roll_rad += d[3], q.pitch_rad += d[4], q.yaw_rad += d[5];
+    }
+    return 100;
+  };
+  FkOptions unclamped;
+  unclamped.max_step_m = 1e9;
+  unclamped.max_step_rad = 1e9;
+  unclamped.cone_slack_rad = 3.2;
+  unclamped.max_iterations = 100;
+  for (const PlatformPose& q : {pose_deg(0, 0, 0, 0, 25, 30), pose_deg(0, 0, 0, 20, 20, 20),
+                                pose_deg(0.085, 0.085, 0.085, 25, 25, 30)}) {
+    const LegLengths L = st.inverse(q);
+    const int n_euler = euler_fk(L, PlatformPose{});
+    const FkResult r = st.forward(L, PlatformPose{}, unclamped);
+    ASSERT_TRUE(r.converged);
+    EXPECT_LE(r.iterations, 7);
+    EXPECT_GE(n_euler, 2 * r.iterations);
+    std::printf("from home: rotation step %d iterations, Euler-angle step %d\n", r.iterations,
+                n_euler);
   }
 }
 
