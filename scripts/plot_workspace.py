@@ -74,6 +74,9 @@ def draw_pose(ax, plat, pose_deg, title, ik):
     ax.set_title(f"{title}\nlegs [m]: {legs}\nreachable: {ik['reachable']}", fontsize=9)
     ax.set_xlim(-0.7, 0.7)
     ax.set_ylim(-0.7, 0.7)
+    # (x, y, height) is left-handed because F is FRD; inverting y keeps the picture unmirrored
+    # (we look from starboard, forward is to the right).
+    ax.invert_yaxis()
     ax.set_zlim(0, 0.8)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
