@@ -73,7 +73,10 @@ function(wavecue_hil_test name)
   endif()
   add_test(NAME ${name}
     COMMAND ${PROJECT_SOURCE_DIR}/hil/bench/run-in-bench.sh $<TARGET_FILE:${name}> ${ARG_ARGS})
+  # The bench's own watchdog fires 30 s before ctest's, so a hung test still leaves its output.
+  math(EXPR bench_timeout "${ARG_TIMEOUT} - 30")
   set_tests_properties(${name} PROPERTIES LABELS hil TIMEOUT ${ARG_TIMEOUT}
+    ENVIRONMENT "WAVECUE_BENCH_TIMEOUT=${bench_timeout}"
     RESOURCE_LOCK vcan_bench WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
