@@ -16,16 +16,16 @@ inline double soft_limit(const ScaleLimit& s, double u) noexcept {
 inline double clamp(double v, double lo, double hi) noexcept { return std::min(std::max(v, lo), hi); }
 
 // R_FP for ZYX Euler angles (roll phi, pitch theta, yaw psi): R = Rz(psi) Ry(theta) Rx(phi).
-struct Rot {
-  double m[3][3];
-};
-inline Rot rot_zyx(double phi, double theta, double psi) noexcept {
-  const double cf = std::cos(phi), sf = std::sin(phi);
-  const double ct = std::cos(theta), st = std::sin(theta);
+inline void set_attitude(double phi, double theta, double psi, std::array<double, 9>& R,
+                         double& sf, double& cf, double& st, double& ct) noexcept {
+  cf = std::cos(phi);
+  sf = std::sin(phi);
+  ct = std::cos(theta);
+  st = std::sin(theta);
   const double cp = std::cos(psi), sp = std::sin(psi);
-  return Rot{{{cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf},
-              {sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf},
-              {-st, ct * sf, ct * cf}}};
+  R = {cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf,
+       sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf,
+       -st,     ct * sf,                ct * cf};
 }
 
 bool all_finite(const std::array<double, 3>& v) noexcept {
@@ -49,6 +49,7 @@ ClassicalWashout::ClassicalWashout(const WashoutConfig& cfg) : cfg_(cfg) {
     r_ang_[i] = Biquad::highpass2_over_s(r.hp_wn_rad_s, r.hp_zeta, T);
   }
   for (auto& f : tilt_lp_) f = Biquad::lowpass2(cfg_.tilt.lp_wn_rad_s, cfg_.tilt.lp_zeta, T);
+  sin_tilt_max_ = std::sin(cfg_.tilt.max_rad);
   reset();
 }
 
@@ -68,6 +69,7 @@ void ClassicalWashout::reset() noexcept {
   last_w_ = {};
   pose_ = {};
   prev_pose_ = {};
+  att_ = Attitude{};
   in_ = WashoutInternals{};
   in_.f_P_P = {0.0, 0.0, -kG};
   status_ = kWashoutOk;
@@ -90,11 +92,11 @@ PlatformPose ClassicalWashout::step(const MotionCue& cue) noexcept {
   }
 
   // ---- translational: into F with the platform's attitude, add gravity there, scale ----
-  const double phi = prev_pose_.roll_rad, theta = prev_pose_.pitch_rad, psi = prev_pose_.yaw_rad;
-  const Rot R = rot_zyx(phi, theta, psi);
+  const auto& R = att_.R;  // R_FP of the previous pose
   const auto& f = last_f_;
   std::array<double, 3> a{}, as{};
-  for (std::size_t i = 0; i < 3; ++i) a[i] = R.m[i][0] * f[0] + R.m[i][1] * f[1] + R.m[i][2] * f[2];
+  for (std::size_t i = 0; i < 3; ++i)
+    a[i] = R[3 * i] * f[0] + R[3 * i + 1] * f[1] + R[3 * i + 2] * f[2];
   a[2] += kG;
   std::array<double, 3> p{};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -111,7 +113,7 @@ PlatformPose ClassicalWashout::step(const MotionCue& cue) noexcept {
   in_.w_s_H = ws;
 
   // ---- tilt coordination ----
-  const double smax = std::sin(cfg_.tilt.max_rad);
+  const double smax = sin_tilt_max_;
   const double amax = cfg_.tilt.accel_max_rad_s2, vmax = cfg_.tilt.rate_max_rad_s;
   // index 0 = roll (from f_y), 1 = pitch (from f_x)
   in_.f_t_H = {soft_limit(cfg_.tilt_scale[0], f[0]), soft_limit(cfg_.tilt_scale[1], f[1])};
@@ -140,9 +142,9 @@ PlatformPose ClassicalWashout::step(const MotionCue& cue) noexcept {
   in_.tilt_rate_rad_s = tilt_rate_;
 
   // ---- rotational: body rates -> Euler rates, high-pass, integrate ----
-  const double sf = std::sin(phi), cf = std::cos(phi);
-  const double ct = std::max(std::cos(theta), 0.1);  // |theta| stays far below 84 deg
-  const double tt = std::sin(theta) / ct;
+  const double sf = att_.sf, cf = att_.cf;
+  const double ct = std::max(att_.ct, 0.1);  // |theta| stays far below 84 deg
+  const double tt = att_.st / ct;
   const std::array<double, 3> er{ws[0] + sf * tt * ws[1] + cf * tt * ws[2], cf * ws[1] - sf * ws[2],
                                  (sf * ws[1] + cf * ws[2]) / ct};
   in_.euler_rate_rad_s = er;
@@ -168,15 +170,17 @@ PlatformPose ClassicalWashout::step(const MotionCue& cue) noexcept {
   }
 
   // ---- diagnostics: the platform's commanded specific force and angular rate in P ----
-  const Rot Rp = rot_zyx(out.roll_rad, out.pitch_rad, out.yaw_rad);
+  // The new pose's attitude: used here and, next step, as R_FP(beta_P).
+  Attitude nx;
+  set_attitude(out.roll_rad, out.pitch_rad, out.yaw_rad, nx.R, nx.sf, nx.cf, nx.st, nx.ct);
+  const auto& Rp = nx.R;
   const std::array<double, 3> ag{in_.a_hp_F[0], in_.a_hp_F[1], in_.a_hp_F[2] - kG};
   for (std::size_t i = 0; i < 3; ++i)
-    in_.f_P_P[i] = Rp.m[0][i] * ag[0] + Rp.m[1][i] * ag[1] + Rp.m[2][i] * ag[2];
+    in_.f_P_P[i] = Rp[i] * ag[0] + Rp[3 + i] * ag[1] + Rp[6 + i] * ag[2];
   const double dphi = (out.roll_rad - prev_pose_.roll_rad) / T;
   const double dth = (out.pitch_rad - prev_pose_.pitch_rad) / T;
   const double dpsi = (out.yaw_rad - prev_pose_.yaw_rad) / T;
-  const double sfo = std::sin(out.roll_rad), cfo = std::cos(out.roll_rad);
-  const double sto = std::sin(out.pitch_rad), cto = std::cos(out.pitch_rad);
+  const double sfo = nx.sf, cfo = nx.cf, sto = nx.st, cto = nx.ct;
   in_.w_FP_P = {dphi - sto * dpsi, cfo * dth + sfo * cto * dpsi, -sfo * dth + cfo * cto * dpsi};
 
   const auto& L = cfg_.limits;
@@ -186,6 +190,7 @@ PlatformPose ClassicalWashout::step(const MotionCue& cue) noexcept {
     st |= kPoseBeyondLimits;
 
   prev_pose_ = out;
+  att_ = nx;
   pose_ = out;
   status_ = st;
   return out;

@@ -146,6 +146,13 @@ class ClassicalWashout {
   std::array<double, 3> last_w_{};
   PlatformPose pose_{};
   PlatformPose prev_pose_{};
+  // R_FP and sin/cos of roll, pitch of prev_pose_, computed once per step and reused.
+  struct Attitude {
+    std::array<double, 9> R{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major
+    double sf = 0, cf = 1, st = 0, ct = 1;
+  };
+  Attitude att_{};
+  double sin_tilt_max_ = 0;
   WashoutInternals in_{};
   WashoutCounters counters_{};
   std::uint32_t status_ = kWashoutOk;
