@@ -23,7 +23,7 @@ files:
   cueing: config/cueing/default.yaml
   platform: config/platform/electric500.yaml
   safety: config/safety/default.yaml
-  can_layout: config/can/fd.yaml
+  can_layout: config/can/fd_1m5m.yaml
 can:
   enabled: true
   interface0: vcan0
@@ -43,7 +43,7 @@ recording:
   drain_ms: 10
 helm:
   source: scenario         # fixed | scenario | evdev | can
-  scenario: config/scenarios/buoy_circuit_helm.yaml
+  scenario: config/rt/helm/buoy_circuit.yaml
   evdev_device: /dev/input/event0
   evdev_throttle_axis: 1   # ABS_Y
   evdev_rudder_axis: 0     # ABS_X
