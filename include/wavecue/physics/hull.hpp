@@ -9,7 +9,10 @@
 //   keel's lowest point; the hull extends to +x (bow) and -z (up). Tubes may overhang aft of the
 //   transom (x < 0). Cube centres lie on the lattice x = (i+1/2)h, y = (j+1/2)h, z = (k+1/2)h
 //   (integers i, j, k), so a shape symmetric about y = 0 gives a mirror-symmetric set of cubes.
-//   A cube is part of the hull when its CENTRE is inside the shape.
+//   A cube is part of the hull when its CENTRE is inside the shape (meshes), or when at least
+//   half of it is inside (the parametric RIB: s^3 sub-samples per cube, s = 1 for h <= 5 cm,
+//   2 up to 10 cm, 3 above; region = majority of the inside samples) - so that coarse hulls
+//   such as the paper's 549 cubes keep the shape's volume and mass.
 //
 // FACES: index f = 0..5 is +x, -x, +y, -y, +z, -z (outward normal in B, kFaceNormal_B). A face
 //   is EXPOSED when no cube of the hull shares it (the neighbour at centre + h*normal is absent);

@@ -41,11 +41,23 @@ double choose_cube_size(const VoxelSpec& voxel, double volume_m3,
       best_err = err;
       best_h = mid;
     }
-    if (err == 0.0) break;
+    if (err <= 0.005 * target || hi / lo < 1.0005) break;  // close enough: +-0.5 %
     if (c > target)
       lo = mid;
     else
       hi = mid;
+  }
+  // The count is not strictly monotone in h (lattice effects): scan a few sizes around the
+  // best one and keep the closest.
+  const double h_best = best_h;
+  for (int k = -8; k <= 8 && best_err > 0.01 * target; ++k) {
+    const double hh = h_best * (1.0 + 0.004 * k);
+    if (k == 0 || hh < kMinCubeSize_m || hh > kMaxCubeSize_m) continue;
+    const double err = std::abs(static_cast<double>(count(hh)) - target);
+    if (err < best_err) {
+      best_err = err;
+      best_h = hh;
+    }
   }
   return best_h;
 }
@@ -99,6 +111,10 @@ struct RibGeometry {
   bool in_tube(const Eigen::Vector3d& q) const {
     const double r2 = r * r;
     for (std::size_t i = 0; i + 1 < centre.size(); ++i) {
+      // Quick reject: outside the segment's box grown by r.
+      const Eigen::Vector3d lo_i = centre[i].cwiseMin(centre[i + 1]).array() - r;
+      const Eigen::Vector3d hi_i = centre[i].cwiseMax(centre[i + 1]).array() + r;
+      if ((q.array() < lo_i.array()).any() || (q.array() > hi_i.array()).any()) continue;
       const Eigen::Vector3d& a = centre[i];
       const Eigen::Vector3d ab = centre[i + 1] - a;
       const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
@@ -146,17 +162,38 @@ void lattice_range(const RibGeometry& g, double h, std::array<std::int32_t, 3>& 
   }
 }
 
-// Visits every lattice cell whose centre is inside the RIB.
+// Visits every lattice cell that is at least half inside the RIB: s^3 sub-samples per cell
+// (s = 1 for h <= 5 cm, 2 up to 10 cm, 3 above), the cell's region is the majority region of
+// its inside samples (ties: tubes). With s = 1 this is the centre test.
+int subsamples(double h) { return h <= 0.05 ? 1 : (h <= 0.1 ? 2 : 3); }
+
 template <class F>
 void for_each_cell(const RibGeometry& g, double h, F&& f) {
   std::array<std::int32_t, 3> a{}, b{};
   lattice_range(g, h, a, b);
+  const int s = subsamples(h);
+  const int total = s * s * s;
   for (std::int32_t i = a[0]; i <= b[0]; ++i)
     for (std::int32_t j = a[1]; j <= b[1]; ++j)
       for (std::int32_t k = a[2]; k <= b[2]; ++k) {
-        const Eigen::Vector3d q((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h);
-        const int r = g.region(q);
-        if (r >= 0) f(i, j, k, r);
+        int votes[2] = {0, 0};
+        int inside = 0;
+        for (int p = 0; p < s; ++p)
+          for (int q = 0; q < s; ++q)
+            for (int r = 0; r < s; ++r) {
+              const Eigen::Vector3d x((i + (p + 0.5) / s) * h, (j + (q + 0.5) / s) * h, (k + (r + 0.5) / s) * h);
+              const int reg = g.region(x);
+              if (reg >= 0) {
+                ++inside;
+                ++votes[reg == g.p.tube_region ? 0 : 1];
+              }
+            }
+        // Exactly half (s = 2): the centre decides, so the rule has no bias towards "in".
+        const bool in = 2 * inside > total ||
+                        (2 * inside == total &&
+                         g.region(Eigen::Vector3d((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h)) >= 0);
+        if (in)
+          f(i, j, k, votes[0] >= votes[1] ? g.p.tube_region : g.p.hull_region);
       }
 }
 
