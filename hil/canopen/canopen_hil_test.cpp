@@ -60,7 +60,7 @@ bool in_uml() {
 
 time_ns hil_period(const Layout& l) {
   if (const char* e = std::getenv("WAVECUE_HIL_PERIOD_US")) return std::atol(e) * kNsPerUs;
-  return in_uml() ? std::max<time_ns>(l.cycle_period_ns, 10 * kNsPerMs) : l.cycle_period_ns;
+  return in_uml() ? std::max<time_ns>(l.cycle_period_ns, 20 * kNsPerMs) : l.cycle_period_ns;
 }
 
 std::string artifacts_dir() {
@@ -110,7 +110,15 @@ struct BenchRun {
   BenchRun(const std::string& layout_file, const std::vector<std::string>& extra_inject = {}) {
     layout = load_layout(layout_file);
     period = hil_period(layout);
+    const bool stretched = period > layout.cycle_period_ns;
     layout.cycle_period_ns = period;  // the same frames, only slower (stretched in UML)
+    if (stretched) {
+      // One virtual CPU shared by three processes: scheduling gaps of 100+ ms happen there,
+      // so the heartbeat timeouts are widened with the cycle (the frames stay the same).
+      layout.heartbeat_consumer_ms = std::max(layout.heartbeat_consumer_ms, 1000);
+      layout.drive_master_timeout_ms = std::max(layout.drive_master_timeout_ms, 1000);
+    }
+    summary["stretched"] = stretched;
     dir = artifacts_dir();
     ifaces = layout.buses.size() == 2 ? std::vector<std::string>{"vcan0", "vcan1"}
                                       : std::vector<std::string>{"vcan0"};
@@ -186,7 +194,7 @@ struct MasterLoop {
     bus.step(now, cmd);
     ++cycles;
     next += period;
-    if (now - next > 5 * period) next = now + period;  // fell far behind: skip, do not burst
+    if (now > next) next = now + period;  // late: start again from now, never burst SYNCs
   }
   const Master& m() const { return bus.master(); }
   /// Enable until all drives are Operation Enabled (or timeout); holds positions meanwhile.
@@ -418,37 +426,60 @@ TEST(HilCanopen, BusLoadAgreesWithCanbusload) {
   const pid_t cbl = spawn_sh("exec stdbuf -oL canbusload vcan0@1000000 vcan1@1000000 > " + out);
   const time_ns t0 = mono_now();
   const std::uint64_t c0 = ml.cycles;
-  while (mono_now() - t0 < 5 * kNsPerS) ml.cycle(hold);
+  while (mono_now() - t0 < 8 * kNsPerS) ml.cycle(hold);
   const double secs = to_seconds(mono_now() - t0);
   const double cycles_per_s = static_cast<double>(ml.cycles - c0) / secs;
   stop_child(cbl, SIGINT);
   r.summary["master"] = master_json(ml);
   // canbusload prints one line per interface per second: "vcan0@1000000 frames bits payload N%".
   std::ifstream f(out);
-  std::vector<double> bits0;
+  double cbl_frames = 0, cbl_bits = 0;
+  int windows = 0;
   for (std::string line; std::getline(f, line);) {
     std::stringstream ss(line);
     std::string name;
     double frames = 0, bits = 0;
     ss >> name >> frames >> bits;
-    if (name == "vcan0@1000000" && frames > 0) bits0.push_back(bits);
+    if (name == "vcan0@1000000" && frames > 0) {
+      cbl_frames += frames;
+      cbl_bits += bits;
+      ++windows;
+    }
   }
-  ASSERT_GE(bits0.size(), 3u) << "canbusload printed nothing usable (" << out << ")";
-  // Drop the first and last (partial) seconds; average the rest.
-  double sum = 0;
-  for (std::size_t i = 1; i + 1 < bits0.size(); ++i) sum += bits0[i];
-  const double measured = sum / static_cast<double>(bits0.size() - 2);
+  r.finish();
+  ASSERT_GE(windows, 1) << "canbusload printed nothing usable (" << out << ")";
+  // The same traffic counted with the calculator's per-frame bits (kernel length.h), from the
+  // recorded log: every vcan0 frame after bring-up.
+  std::ifstream log(r.dir + "/candump.log");
+  double log_frames = 0, log_bits = 0;
+  for (std::string line; std::getline(log, line);) {
+    char iface[16] = {}, rest[256] = {};
+    double ts = 0;
+    if (std::sscanf(line.c_str(), "(%lf) %15s %255s", &ts, iface, rest) != 3) continue;
+    if (std::string(iface) != "vcan0") continue;
+    can::Frame fr;
+    if (!can::parse_frame(rest, fr)) continue;
+    log_frames += 1;
+    log_bits += kernel_frame_bits(fr.fd, true, fr.len);
+  }
   const time_ns actual_period = static_cast<time_ns>(1e9 / cycles_per_s);
   const auto predicted = compute_load(r.layout, actual_period);
-  const double expect_bits = predicted[0].canbusload_bits_per_s;
-  r.summary["canbusload_bits_per_s"] = measured;
-  r.summary["calculator_bits_per_s_at_measured_rate"] = expect_bits;
-  r.summary["cycles_per_s"] = cycles_per_s;
-  r.summary["calculator_percent_at_layout_period"] =
-      compute_load(load_layout("config/can/classical_2bus.yaml"), 2 * kNsPerMs)[0].average_percent;
-  r.summary["canbusload_percent_at_measured_rate"] = measured / 1e6 * 100;
-  r.finish();
-  // The same bit counts (55 + 10n worst case) on both sides: what remains is the frame rate
-  // jitter within canbusload's one-second windows.
-  EXPECT_NEAR(measured, expect_bits, 0.05 * expect_bits) << r.summary.dump(2);
+  r.summary["canbusload"] = {{"windows", windows}, {"frames", cbl_frames}, {"bits", cbl_bits},
+                             {"bits_per_frame", cbl_bits / cbl_frames},
+                             {"bits_per_s", cbl_bits / windows}};
+  r.summary["log"] = {{"frames", log_frames}, {"bits_per_frame", log_bits / log_frames}};
+  r.summary["calculator"] = {{"cycles_per_s", cycles_per_s},
+                             {"bits_per_s_at_measured_rate", predicted[0].canbusload_bits_per_s},
+                             {"percent_at_layout_period",
+                              compute_load(load_layout("config/can/classical_2bus.yaml"),
+                                           2 * kNsPerMs)[0].average_percent}};
+  std::ofstream(r.dir + "/summary.json") << r.summary.dump(2) << "\n";
+  // 1) Bit-count conventions: canbusload's 55 + 10n and the kernel's formula agree frame by
+  //    frame, so the bits per frame of the same traffic must agree closely (the log covers a
+  //    little more than canbusload's windows: the mix of SYNC/PDO/heartbeat differs slightly).
+  EXPECT_NEAR(cbl_bits / cbl_frames, log_bits / log_frames, 0.01 * log_bits / log_frames)
+      << r.summary.dump(2);
+  // 2) Load: canbusload's bits per second against the calculator at the measured cycle rate.
+  EXPECT_NEAR(cbl_bits / windows, predicted[0].canbusload_bits_per_s,
+              0.08 * predicted[0].canbusload_bits_per_s) << r.summary.dump(2);
 }

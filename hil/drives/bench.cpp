@@ -159,7 +159,9 @@ int run_drives(const DrivesOptions& o) {
     p.fd = bus.fd;
     p.brs = bus.brs;
     p.initial_stroke_m = o.legs.initial_stroke_m[i];
-    p.watchdog_ms = std::max(p.watchdog_ms, 4.0 * static_cast<double>(period) / 1e6);
+    // A stretched cycle (user-mode-linux) stretches the watchdog with it: 10 periods.
+    if (o.period_override_ns > 0)
+      p.watchdog_ms = std::max(p.watchdog_ms, 10.0 * static_cast<double>(period) / 1e6);
     legs.emplace_back(L.node_ids[i], p);
   }
   int ctl = -1;
@@ -187,6 +189,9 @@ int run_drives(const DrivesOptions& o) {
   for (auto& s : socks) pfd.push_back(pollfd{s->native_handle(), POLLIN, 0});
   if (ctl >= 0) pfd.push_back(pollfd{ctl, POLLIN, 0});
   time_ns next_tick = t0;
+  // Quiet-bus stepping: every tick_ns, or a quarter cycle if the cycle is stretched (each
+  // wake-up costs system calls, ~0.5 ms of the one CPU inside user-mode-linux).
+  const time_ns tick = std::clamp<time_ns>(period / 4, o.tick_ns, 10 * kNsPerMs);
   std::uint64_t loops = 0;
   while (!g_stop) {
     time_ns now = mono_now();
@@ -223,10 +228,11 @@ int run_drives(const DrivesOptions& o) {
         const int n = socks[b]->receive(rx.data(), static_cast<int>(rx.size()));
         if (n <= 0) break;
         for (int i = 0; i < n; ++i) {
+          // The legs' timers run on this loop's clock (`now`), not on the kernel stamps: one
+          // clock for everything the watchdog compares.
           const can::Frame& f = rx[static_cast<std::size_t>(i)];
-          const time_ns t = f.rx_time != 0 ? f.rx_time : now;
           for (std::size_t leg = 0; leg < kLegCount; ++leg)
-            if (L.bus_of_leg[leg] == b) legs[leg].on_frame(f, t);
+            if (L.bus_of_leg[leg] == b) legs[leg].on_frame(f, now);
         }
         if (n < static_cast<int>(rx.size())) break;
       }
@@ -242,7 +248,7 @@ int run_drives(const DrivesOptions& o) {
         done += static_cast<std::size_t>(sent);
       }
     }
-    if (now >= next_tick) next_tick = now + o.tick_ns;
+    if (now >= next_tick) next_tick = now + tick;
   }
 
   nlohmann::json j;

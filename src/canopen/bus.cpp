@@ -28,8 +28,9 @@ void MasterBus::step(time_ns now, const MasterCommand& cmd) noexcept {
         break;
       }
       for (int i = 0; i < n; ++i) {
-        const can::Frame& f = rx_[static_cast<std::size_t>(i)];
-        master_.on_frame(b, f, f.rx_time != 0 ? f.rx_time : now);
+        // The master's timeouts run on the cycle's own clock (`now`): one clock for all buses,
+        // resolution one cycle. The kernel stamp stays in the frame for logs.
+        master_.on_frame(b, rx_[static_cast<std::size_t>(i)], now);
       }
       if (n < static_cast<int>(rx_.size())) break;
     }

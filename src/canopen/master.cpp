@@ -323,7 +323,11 @@ void Master::step_cyclic(time_ns now, const MasterCommand& cmd, TxBatch& out) no
     // TPDO accounting for the SYNC of the previous cycle.
     if (d.tpdo_count == 0) {
       if (d.position_valid || grace_over) {
-        if (++d.tpdo_missed >= static_cast<std::uint32_t>(layout_.tpdo_lost_cycles))
+        // Lost = N SYNCs in a row without an answer AND nothing for N periods: a late cycle
+        // that sends two SYNCs close together must not count as a lost drive.
+        const time_ns silent = now - (d.position_valid ? d.last_tpdo_ns : cyclic_since_);
+        if (++d.tpdo_missed >= static_cast<std::uint32_t>(layout_.tpdo_lost_cycles) &&
+            silent > layout_.tpdo_lost_cycles * layout_.cycle_period_ns)
           d.faults |= fault::kTpdoLost;
       }
     } else {

@@ -260,8 +260,9 @@ DriveState next_drive_state(DriveState s, CwCommand c) noexcept {
       if (c == C::kQuickStop) return S::kQuickStopActive;           // 11
       return s;
     case S::kQuickStopActive:
-      if (c == C::kDisableVoltage) return S::kSwitchOnDisabled;     // 12
-      if (c == C::kEnableOperation) return S::kOperationEnabled;    // 16 (option code 6)
+      // 12. Transition 16 (back to Operation Enabled) is NOT offered: a master that has not
+      // yet seen the quick stop keeps sending 0x0F and would re-enable the drive at once.
+      if (c == C::kDisableVoltage) return S::kSwitchOnDisabled;
       return s;
     case S::kFault:
       return c == C::kFaultReset ? S::kSwitchOnDisabled : s;        // 15

@@ -162,6 +162,7 @@ TEST(Cia402, Transitions) {
   using C = CwCommand;
   EXPECT_EQ(next_drive_state(S::kOperationEnabled, C::kQuickStop), S::kQuickStopActive);  // 11
   EXPECT_EQ(next_drive_state(S::kQuickStopActive, C::kDisableVoltage), S::kSwitchOnDisabled);
+  EXPECT_EQ(next_drive_state(S::kQuickStopActive, C::kEnableOperation), S::kQuickStopActive);
   EXPECT_EQ(next_drive_state(S::kOperationEnabled, C::kDisableVoltage), S::kSwitchOnDisabled);
   EXPECT_EQ(next_drive_state(S::kOperationEnabled, C::kSwitchOn), S::kSwitchedOn);  // 5
   EXPECT_EQ(next_drive_state(S::kSwitchedOn, C::kShutdown), S::kReadyToSwitchOn);   // 6

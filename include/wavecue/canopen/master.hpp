@@ -20,7 +20,8 @@
 // Faults (for the safety layer; latched per drive until a fault reset request):
 //   EMCY with a non-zero code, statusword fault / following-error bits, heartbeat silence
 //   beyond heartbeat_consumer_ms, a boot-up or non-operational heartbeat in kCyclic,
-//   tpdo_lost_cycles consecutive SYNCs without the drive's TPDO, a drive leaving Operation
+//   tpdo_lost_cycles consecutive SYNCs without the drive's TPDO (and no TPDO for as many
+//   periods), a drive leaving Operation
 //   Enabled on its own (e.g. its watchdog quick-stopped it), SDO abort/timeout at bring-up.
 // Garbage (wrong length, unknown node, ids only the master sends, wrong frame format) is
 // dropped and counted; it never changes a drive's state.

@@ -159,8 +159,8 @@ CwCommand decode_controlword(std::uint16_t cw, std::uint16_t previous) noexcept;
 
 /// Drive side: the next state after a command (transitions 2..12, 15, 16 of CiA 402).
 /// Faults (13, 14) are entered by the drive itself, not by a command. Quick stop option code
-/// 6 is assumed: the drive ramps down and stays in Quick Stop Active until disabled (12) or
-/// re-enabled (16).
+/// 6 is assumed (ramp down, stay in Quick Stop Active) but without transition 16: the only way
+/// out is disable voltage (12), so a late 0x0F from the master cannot re-enable the drive.
 DriveState next_drive_state(DriveState s, CwCommand c) noexcept;
 
 }  // namespace wavecue::canopen
