@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace wavecue::cueing {
 
@@ -28,6 +30,37 @@ inline void set_attitude(double phi, double theta, double psi, std::array<double
        -st,     ct * sf,                ct * cf};
 }
 
+// Start-up check of a config that may not come from the loader (tests, other subsystems):
+// everything the filters divide by or prewarp with must be usable.
+void validate(const WashoutConfig& c) {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("ClassicalWashout: ") + what);
+  };
+  const double T = c.sample_period_s;
+  need(std::isfinite(T) && T > 0, "sample_period_s must be > 0");
+  const double w_max = 3.14159265358979 / T / 2;  // prewarp needs w T / 2 < pi / 2
+  auto scale_ok = [](const ScaleLimit& s) {
+    return std::isfinite(s.gain) && std::isfinite(s.limit) && s.limit > 0;
+  };
+  for (const auto& s : c.translational_scale) need(scale_ok(s), "translational scale limit must be > 0");
+  for (const auto& s : c.tilt_scale) need(scale_ok(s), "tilt scale limit must be > 0");
+  for (const auto& s : c.angular_rate) need(scale_ok(s), "angular-rate scale limit must be > 0");
+  for (const auto& t : c.translational) {
+    need(t.hp_wn_rad_s > 0 && t.hp_wn_rad_s < w_max, "translational hp_wn out of (0, Nyquist/2)");
+    need(t.hp_zeta > 0 && std::isfinite(t.hp_zeta), "translational hp_zeta must be > 0");
+    need(t.return_wb_rad_s >= 0 && t.return_wb_rad_s < w_max, "return_wb out of [0, Nyquist/2)");
+  }
+  for (const auto& r : c.rotational) {
+    need(r.hp_wn_rad_s > 0 && r.hp_wn_rad_s < w_max, "rotational hp_wn out of (0, Nyquist/2)");
+    need(r.hp_zeta > 0 && std::isfinite(r.hp_zeta), "rotational hp_zeta must be > 0");
+  }
+  need(c.tilt.lp_wn_rad_s > 0 && c.tilt.lp_wn_rad_s < w_max, "tilt lp_wn out of (0, Nyquist/2)");
+  need(c.tilt.lp_zeta > 0 && std::isfinite(c.tilt.lp_zeta), "tilt lp_zeta must be > 0");
+  need(c.tilt.max_rad >= 0 && c.tilt.max_rad < 1.5, "tilt max must be in [0, 1.5) rad");
+  need(c.tilt.rate_max_rad_s >= 0 && std::isfinite(c.tilt.rate_max_rad_s), "tilt rate >= 0");
+  need(c.tilt.accel_max_rad_s2 > 0 && std::isfinite(c.tilt.accel_max_rad_s2), "tilt accel > 0");
+}
+
 bool all_finite(const std::array<double, 3>& v) noexcept {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -37,6 +70,7 @@ bool all_finite(const std::array<double, 3>& v) noexcept {
 ClassicalWashout::ClassicalWashout(const CueingConfig& cfg) : ClassicalWashout(cfg.washout) {}
 
 ClassicalWashout::ClassicalWashout(const WashoutConfig& cfg) : cfg_(cfg) {
+  validate(cfg_);
   const double T = cfg_.sample_period_s;
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& t = cfg_.translational[i];

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "alloc_counter.hpp"
 #include "sine_fit.hpp"
@@ -434,6 +435,18 @@ TEST(Washout, StepAllocatesNothing) {
   wo.reset();
   wo.step(rest());
   EXPECT_EQ(counter.allocations(), 0u);
+}
+
+TEST(Washout, UnusableConfigIsRefusedAtConstruction) {
+  auto c = shipped().washout;
+  c.translational_scale[1].limit = 0.0;  // would divide by zero in the limiter
+  EXPECT_THROW(ClassicalWashout{c}, std::invalid_argument);
+  c = shipped().washout;
+  c.rotational[0].hp_wn_rad_s = 5000.0;  // beyond Nyquist at 1 kHz
+  EXPECT_THROW(ClassicalWashout{c}, std::invalid_argument);
+  c = shipped().washout;
+  c.sample_period_s = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(ClassicalWashout{c}, std::invalid_argument);
 }
 
 TEST(Washout, StepIsNoexcept) {

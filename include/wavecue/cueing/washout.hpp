@@ -114,7 +114,8 @@ struct WashoutCounters {
 
 class ClassicalWashout {
  public:
-  /// Builds every filter from the config (validated by the loader). Allocates nothing later.
+  /// Builds every filter from the config (validated by the loader; re-checked here, throws
+  /// std::invalid_argument for an unusable one, e.g. a zero limit). Allocates nothing later.
   explicit ClassicalWashout(const CueingConfig& cfg);
   explicit ClassicalWashout(const WashoutConfig& cfg);
 
