@@ -60,7 +60,7 @@ bool in_uml() {
 
 time_ns hil_period(const Layout& l) {
   if (const char* e = std::getenv("WAVECUE_HIL_PERIOD_US")) return std::atol(e) * kNsPerUs;
-  return in_uml() ? std::max<time_ns>(l.cycle_period_ns, 20 * kNsPerMs) : l.cycle_period_ns;
+  return in_uml() ? std::max<time_ns>(l.cycle_period_ns, 50 * kNsPerMs) : l.cycle_period_ns;
 }
 
 std::string artifacts_dir() {
@@ -106,6 +106,7 @@ struct BenchRun {
   pid_t candump = -1, legs = -1;
   std::string control;
   json summary;  // what the run reports (written to dir/summary.json at the end)
+  bool dbc_ok = false;
 
   BenchRun(const std::string& layout_file, const std::vector<std::string>& extra_inject = {}) {
     layout = load_layout(layout_file);
@@ -171,6 +172,12 @@ struct BenchRun {
     candump = -1;
     json l = read_json(dir + "/legs.json");
     summary["legs"] = l;
+    // The recorded log decodes with the DBC (config/can/decode_log.py: no cantools in Debian).
+    const std::string dec = "/usr/bin/python3 config/can/decode_log.py --check --quiet " + dir +
+                            "/candump.log 2> " + dir + "/dbc_decode.txt";
+    const int rc = std::system(dec.c_str());
+    dbc_ok = rc == 0;
+    summary["dbc_decode_ok"] = dbc_ok;
     std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
     return l;
   }
@@ -278,6 +285,7 @@ TEST(HilCanopen, BringUpAndMotion) {
   EXPECT_EQ(ml.m().faults(), 0u) << r.summary.dump(2);
   EXPECT_TRUE(ml.m().all_enabled());
   EXPECT_LT(worst, tol);
+  EXPECT_TRUE(r.dbc_ok) << "a frame of the log is not in config/can/wavecue_canopen.dbc";
 }
 
 TEST(HilCanopen, InjectedFaultsAreReported) {
@@ -350,6 +358,7 @@ TEST(HilCanopen, GarbageIsCountedAndChangesNothing) {
   EXPECT_TRUE(ml.m().all_enabled());
   for (std::size_t i = 0; i < kLegCount; ++i)
     EXPECT_NEAR(ml.m().positions_m()[i], pos[i], 2e-5);
+  EXPECT_FALSE(r.dbc_ok) << "the garbage frames should not decode with the DBC";
 }
 
 TEST(HilCanopen, MasterKilledMidMotionLegsQuickStop) {
@@ -480,6 +489,9 @@ TEST(HilCanopen, BusLoadAgreesWithCanbusload) {
   EXPECT_NEAR(cbl_bits / cbl_frames, log_bits / log_frames, 0.01 * log_bits / log_frames)
       << r.summary.dump(2);
   // 2) Load: canbusload's bits per second against the calculator at the measured cycle rate.
+  //    Natively the cycle holds its period (5 %); inside user-mode-linux on a loaded machine the
+  //    cycle rate wanders within canbusload's windows (15 %).
+  const double tol = in_uml() ? 0.15 : 0.05;
   EXPECT_NEAR(cbl_bits / windows, predicted[0].canbusload_bits_per_s,
-              0.08 * predicted[0].canbusload_bits_per_s) << r.summary.dump(2);
+              tol * predicted[0].canbusload_bits_per_s) << r.summary.dump(2);
 }
