@@ -205,7 +205,8 @@ class SeaDisturbance {
   virtual void add(const SeaPoints& points, time_ns t, const SeaSamples& out) const noexcept = 0;
 };
 
-/// A base sea plus disturbances (paper assumption 4's seam). Wind and current are the base's.
+/// A base sea plus disturbances (paper assumption 4's seam). Wind and current are copied from
+/// the base at construction (set them on the composite afterwards).
 class CompositeSea final : public Sea {
  public:
   static constexpr std::size_t kMaxDisturbances = 8;
