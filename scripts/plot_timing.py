@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots for the real-time controller (docs/realtime.md).
 
   scripts/plot_timing.py hist HIST.json OUT.png [--title T]

@@ -84,7 +84,7 @@ RtConfig load_rt_config(const config::Node& root) {
                     : src == "evdev" ? HelmSource::kEvdev
                     : src == "can"   ? HelmSource::kCan
                                      : HelmSource::kScenario;
-    c.helm.scenario = h->text_or("scenario", "config/scenarios/buoy_circuit_helm.yaml");
+    c.helm.scenario = h->text_or("scenario", "config/rt/helm/buoy_circuit.yaml");
     c.helm.evdev_device = h->text_or("evdev_device", "/dev/input/event0");
     c.helm.can_id = static_cast<std::uint32_t>(h->integer_or("can_id", 0x1A0, 1, 0x7FF));
     c.helm.throttle = h->number_or("throttle", 0.0, -1.0, 1.0);

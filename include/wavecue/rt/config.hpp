@@ -78,7 +78,7 @@ struct RtConfig {
   std::string cueing_file = "config/cueing/default.yaml";
   std::string platform_file = "config/platform/electric500.yaml";
   std::string safety_file = "config/safety/default.yaml";
-  std::string can_layout_file = "config/can/fd.yaml";
+  std::string can_layout_file = "config/can/fd_1m5m.yaml";
   std::array<std::string, 2> can_interfaces{"vcan0", ""};
   bool can_enabled = true;
   double duration_s = 0.0;            // 0 = until SIGINT/SIGTERM or `ctl` stop

@@ -30,6 +30,8 @@ struct CycleInfo {
   time_ns woke = 0;          // when the thread actually woke
   time_ns period = 0;
   bool catching_up = false;  // run back-to-back after an overrun (kCatchUp)
+  time_ns prev_exec = 0;     // execution time of the previous cycle
+  bool prev_late = false;    // the previous cycle overran (its end passed the next deadline)
 };
 
 class CycleScheduler {
@@ -97,18 +99,24 @@ std::uint64_t run_periodic(Clock& clock, CycleScheduler& sched, TimingStats& st,
                            Stop&& stop, time_ns t0 = 0) noexcept {
   sched.start(t0 > 0 ? t0 : clock.now());
   std::uint64_t n = 0;
+  time_ns prev_exec = 0;
+  bool prev_late = false;
   while (!stop()) {
     const bool catching_up = sched.run_now();
     if (!catching_up) clock.sleep_until(sched.deadline());
     const time_ns woke = clock.now();
     if (!catching_up) st.wake.add(woke - sched.deadline());
-    CycleInfo info{sched.index(), sched.deadline(), woke, sched.period(), catching_up};
+    CycleInfo info{sched.index(), sched.deadline(), woke, sched.period(), catching_up, prev_exec,
+                   prev_late};
     fn(info);
     const time_ns end = clock.now();
     st.exec.add(end - woke);
     TimingStats::bump(st.cycles);
     ++n;
+    const std::uint64_t overruns_before = st.overruns.load(std::memory_order_relaxed);
     sched.finish(end, st);
+    prev_exec = end - woke;
+    prev_late = st.overruns.load(std::memory_order_relaxed) != overruns_before || sched.run_now();
   }
   return n;
 }

@@ -89,7 +89,7 @@ class Seqlock {
       std::atomic_thread_fence(std::memory_order_acquire);
       const std::uint64_t s2 = seq_.load(std::memory_order_relaxed);
       if (s1 == s2) {
-        std::memcpy(&out, tmp.data(), sizeof(T));
+        std::memcpy(static_cast<void*>(&out), tmp.data(), sizeof(T));  // T trivially copyable
         if (retries_out) *retries_out = attempt;
         return ReadStatus::kOk;
       }

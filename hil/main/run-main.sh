@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# The README's main job: the controller (`wavecue run`) against six emulated CiA 402 legs
+# (`wavecue drives`) on vcan0, through the vcan bench (natively where the kernel has CAN,
+# inside user-mode-linux where it has not), on the buoy circuit with the scripted helm
+# (config/rt/helm/buoy_circuit.yaml), with candump recording the bus. Shows live status,
+# leaves behind in out/main/: the recording (run.rec, run.csv), the candump -L log, the drives'
+# and the controller's JSON summaries, timing histograms and plots; prints a summary.
+#
+#   hil/main/run-main.sh            (WAVECUE_BUILD_DIR=build, WAVECUE_MAIN_SIM_S=40)
+#
+# Inside user-mode-linux every system call costs ~50-100 us and there is one CPU (BRIEF.md),
+# so the cycle period is stretched there (WAVECUE_MAIN_UML_PERIOD_US, default 4000): the same
+# code and frames, the simulation running slower than real time. Timing figures come only
+# from native runs (`wavecue run --bench`).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+ROOT=$(pwd)
+BUILD_DIR=${WAVECUE_BUILD_DIR:-build}
+WC=$(readlink -f "$BUILD_DIR/wavecue")
+[ -x "$WC" ] || { echo "run-main: $BUILD_DIR/wavecue not built (scripts/build.sh)" >&2; exit 1; }
+OUT=${WAVECUE_MAIN_OUT:-$ROOT/out/main}
+SIM_S=${WAVECUE_MAIN_SIM_S:-40}
+UML_PERIOD_US=${WAVECUE_MAIN_UML_PERIOD_US:-4000}
+PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3   # Debian python3-matplotlib lives there
+mkdir -p "$OUT"
+rm -f "$OUT"/run.rec "$OUT"/run.csv "$OUT"/candump.log "$OUT"/*.json "$OUT"/*.png "$OUT"/*.txt
+
+# Runs inside the bench (vcan0 exists there).
+INNER=$(cat <<SCRIPT
+set -u
+cd "$ROOT"
+period=1000
+if grep -qi 'user mode linux\|^model name.*UML' /proc/cpuinfo 2>/dev/null; then period=$UML_PERIOD_US; fi
+wall_s=\$(( $SIM_S * period / 1000 ))
+echo "run-main: cycle period \$period us (\$( [ \$period = 1000 ] && echo native 1 kHz || echo 'stretched: user-mode-linux' )), $SIM_S s of sim = \$wall_s s wall" | tee "$OUT/mode.txt"
+candump -L vcan0 > "$OUT/candump.log" 2>/dev/null &
+cd_pid=\$!
+"$WC" drives --can vcan0 --config config/can/fd_1m5m.yaml --legs config/can/legs.yaml \
+  --period-us \$period --summary "$OUT/drives.json" > "$OUT/drives.log" 2>&1 &
+dr_pid=\$!
+sleep 0.3
+"$WC" run --config config/rt/main.yaml --period-us \$period --duration \$wall_s --engage \
+  --record "$OUT/run.rec" --summary "$OUT/summary.json" --hist "$OUT/hist.json" \
+  --status-period \$(( period / 1000 > 1 ? 4 : 2 )) > /dev/null
+rc=\$?
+kill -INT \$dr_pid 2>/dev/null; wait \$dr_pid 2>/dev/null
+kill -INT \$cd_pid 2>/dev/null; wait \$cd_pid 2>/dev/null
+exit \$rc
+SCRIPT
+)
+timeout_s=$(( SIM_S * UML_PERIOD_US / 1000 + 120 ))
+set +e
+hil/bench/run-in-bench.sh --timeout "$timeout_s" --sh "$INNER"
+rc=$?
+set -e
+
+# Artifacts: CSV of the recording, plots.
+if [ -s "$OUT/run.rec" ]; then
+  "$WC" record-csv "$OUT/run.rec" --out "$OUT/run.csv" || true
+  "$PY" scripts/plot_timing.py record "$OUT/run.rec" "$OUT/rt" || true
+fi
+[ -s "$OUT/hist.json" ] && "$PY" scripts/plot_timing.py hist "$OUT/hist.json" "$OUT/rt_hist.png" \
+  --title "main job: $(cat "$OUT/mode.txt" 2>/dev/null | sed 's/^run-main: //')" || true
+
+echo "---- run-main summary ----"
+cat "$OUT/mode.txt" 2>/dev/null || true
+if [ -s "$OUT/summary.json" ]; then
+  "$PY" - "$OUT" <<'PY'
+import json, sys, os
+out = sys.argv[1]
+s = json.load(open(os.path.join(out, "summary.json")))
+t = s["timing"]
+print(f"state {s['state']}, latched faults {s['latched_faults'] or 'none'}, sim {s['sim_time_s']:.1f} s, "
+      f"{s['physics_step']} physics steps, {t['motion']['cycles']} motion cycles")
+b = s["boat"]
+print(f"boat at the end: {b['speed_kn']:.1f} kn, {b['rpm']:.0f} rpm, position {['%.0f' % v for v in b['p_WB_m']]} m")
+for n in ("physics", "motion"):
+    w, e = t[n]["wake"], t[n]["exec"]
+    print(f"{n:8s} wake p50 {w['p50_us']:.0f} p99 {w['p99_us']:.0f} max {w['max_us']:.0f} us; exec p50 {e['p50_us']:.0f} "
+          f"p99 {e['p99_us']:.0f} max {e['max_us']:.0f} us; overruns {t[n]['overruns']}, skipped {t[n]['skipped']}, "
+          f"caught up {t[n]['caught_up']}; SCHED_FIFO {t[n]['sched_fifo']}")
+bus = s["bus"]
+print(f"bus: tx {bus['tx_frames']} rx {bus['rx_frames']} tx errors {bus['tx_errors']}; master {bus.get('master_phase')}, "
+      f"master faults {bus.get('master_faults') or 'none'}")
+h = s["helm"]
+print(f"helm -> setpoint frame latency (cycles 0/1/2/>2): {h['latency_cycles_hist_0_1_2_more']}, max {h['latency_max_cycles']}")
+r = s["recording"]
+print(f"recording {r['path']}: {r['written']} records, {r['dropped']} dropped")
+print(f"shm {s['shm']['name']}: {s['shm']['frames']} frames published")
+PY
+fi
+lines=$(wc -l < "$OUT/candump.log" 2>/dev/null || echo 0)
+echo "candump: $OUT/candump.log ($lines frames)"
+ls "$OUT"
+exit $rc

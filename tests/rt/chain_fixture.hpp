@@ -1,0 +1,155 @@
+#pragma once
+// The whole controller chain (physics -> cueing -> kinematics -> safety -> CANopen master ->
+// six emulated CiA 402 legs), built from the shipped config files, stepped on a FAKE clock in
+// exactly the order the threads interleave: physics at t_k, motion at t_k + phase. The legs
+// are the real emulated drives (hil/drives) connected frame by frame in-process (the HIL test
+// runs the same over vcan). Used by the unit tests and the benchmarks.
+
+#include <memory>
+#include <vector>
+
+#include "wavecue/canopen/layout.hpp"
+#include "wavecue/canopen/master.hpp"
+#include "wavecue/cueing/config.hpp"
+#include "wavecue/cueing/washout.hpp"
+#include "wavecue/drives/bench.hpp"
+#include "wavecue/drives/leg.hpp"
+#include "wavecue/kinematics/platform_config.hpp"
+#include "wavecue/kinematics/stewart.hpp"
+#include "wavecue/physics/boat.hpp"
+#include "wavecue/physics/sea.hpp"
+#include "wavecue/rt/config.hpp"
+#include "wavecue/rt/controller.hpp"
+#include "wavecue/rt/switchable_sea.hpp"
+#include "wavecue/safety/safety_config.hpp"
+#include "wavecue/safety/safety_layer.hpp"
+
+namespace wavecue::rt::test {
+
+/// Six emulated legs on bus 0, in-process. `now` is set by the stepper before each cycle.
+class LegsPort final : public BusPort {
+ public:
+  LegsPort(const canopen::Layout& layout, const drives::LegsConfig& lc, time_ns t_start) {
+    for (int i = 0; i < kLegCount; ++i) {
+      drives::LegParams p = lc.leg;
+      p.initial_stroke_m = lc.initial_stroke_m[static_cast<std::size_t>(i)];
+      p.fd = layout.buses[0].fd;
+      p.brs = layout.buses[0].brs;
+      legs_.push_back(std::make_unique<drives::Leg>(layout.node_ids[static_cast<std::size_t>(i)], p));
+      legs_.back()->power_on(t_start);
+      now = t_start;
+    }
+  }
+  int send(std::size_t, const can::Frame* f, int n) noexcept override {
+    for (int i = 0; i < n; ++i)
+      for (auto& l : legs_) l->on_frame(f[i], now);
+    return n;
+  }
+  int receive(std::size_t, can::Frame* out, int max) noexcept override {
+    int k = 0;
+    for (auto& l : legs_) {
+      buf_.clear();
+      l->step(now, buf_);
+      for (std::size_t i = 0; i < buf_.count && k < max; ++i) {
+        out[k] = buf_.frames[i];
+        out[k].rx_time = now;
+        ++k;
+      }
+    }
+    return k;
+  }
+  time_ns now = 0;
+  const drives::Leg& leg(int i) const { return *legs_[static_cast<std::size_t>(i)]; }
+
+ private:
+  std::vector<std::unique_ptr<drives::Leg>> legs_;
+  canopen::FrameList<32> buf_;
+};
+
+struct Chain {
+  explicit Chain(HelmSource helm_source = HelmSource::kScenario) {
+    cfg = load_rt_config("config/rt/default.yaml");
+    auto bc = physics::load_boat_file(cfg.boat_file);
+    sea = std::make_unique<SwitchableSea>(std::make_shared<physics::FlatSea>());
+    boat = std::make_unique<physics::BoatModel>(std::move(bc), *sea);
+    washout = std::make_unique<cueing::ClassicalWashout>(cueing::load_cueing_file(cfg.cueing_file));
+    const auto plat = kinematics::load_platform_config(cfg.platform_file);
+    kin = std::make_unique<kinematics::Stewart>(plat);
+    safety = std::make_unique<safety::SafetyLayer>(safety::load_safety_file(cfg.safety_file, plat), *kin);
+    layout = canopen::load_layout(cfg.can_layout_file);
+    master = std::make_unique<canopen::Master>(layout);
+    port = std::make_unique<LegsPort>(layout, drives::load_legs_config("config/can/legs.yaml"), t0);
+    scenario = ScenarioHelm::load_file(cfg.helm.scenario);
+    helm_src = helm_source;
+    if (helm_source == HelmSource::kFixed)
+      helm.write(HelmSample{0.5, 0.0, 1, t0, static_cast<std::uint8_t>(HelmSource::kFixed)});
+
+    PhysicsLoopIo pio;
+    pio.boat = boat.get();
+    pio.sea = sea.get();
+    pio.scenario = helm_source == HelmSource::kScenario ? &scenario : nullptr;
+    pio.helm = &helm;
+    pio.env = env.get();
+    pio.out = phys.get();
+    physics_loop = std::make_unique<PhysicsLoop>(pio);
+    MotionLoopIo mio;
+    mio.washout = washout.get();
+    mio.kin = kin.get();
+    mio.safety = safety.get();
+    mio.master = master.get();
+    mio.port = port.get();
+    mio.bus_count = 1;
+    mio.physics = phys.get();
+    mio.ops = ops.get();
+    mio.replies = replies.get();
+    mio.record = records.get();
+    mio.snapshot = snap.get();
+    mio.auto_engage = true;
+    motion_loop = std::make_unique<MotionLoop>(mio);
+  }
+
+  /// One physics cycle then one motion cycle, on the fake clock.
+  void cycle() noexcept {
+    const time_ns tp = t0 + static_cast<time_ns>(k + 1) * kNsPerMs;
+    CycleInfo pc{k, tp, tp, kNsPerMs, false, 0, false};
+    physics_loop->cycle(pc, tp);
+    const time_ns tm = tp + phase;
+    port->now = tm;
+    CycleInfo mc{k, tm, tm, kNsPerMs, false, 0, false};
+    motion_loop->cycle(mc, tm, 50 * kNsPerUs, false);
+    RecordingDrain();
+    ++k;
+  }
+  void RecordingDrain() noexcept {
+    Record r;
+    while (records->pop(r)) last_record = r;
+  }
+  time_ns physics_time(std::uint64_t cycle) const { return t0 + static_cast<time_ns>(cycle + 1) * kNsPerMs; }
+
+  RtConfig cfg;
+  time_ns t0 = 1'000'000'000;
+  time_ns phase = 500 * kNsPerUs;
+  std::uint64_t k = 0;
+  std::unique_ptr<SwitchableSea> sea;
+  std::unique_ptr<physics::BoatModel> boat;
+  std::unique_ptr<cueing::ClassicalWashout> washout;
+  std::unique_ptr<kinematics::Stewart> kin;
+  std::unique_ptr<safety::SafetyLayer> safety;
+  canopen::Layout layout;
+  std::unique_ptr<canopen::Master> master;
+  std::unique_ptr<LegsPort> port;
+  ScenarioHelm scenario;
+  HelmSource helm_src;
+  HelmSeqlock helm;
+  std::unique_ptr<Seqlock<PhysicsOut>> phys = std::make_unique<Seqlock<PhysicsOut>>();
+  std::unique_ptr<Seqlock<Snapshot>> snap = std::make_unique<Seqlock<Snapshot>>();
+  std::unique_ptr<OpRing> ops = std::make_unique<OpRing>();
+  std::unique_ptr<OpReplyRing> replies = std::make_unique<OpReplyRing>();
+  std::unique_ptr<EnvRing> env = std::make_unique<EnvRing>();
+  std::unique_ptr<RecordRing> records = std::make_unique<RecordRing>();
+  std::unique_ptr<PhysicsLoop> physics_loop;
+  std::unique_ptr<MotionLoop> motion_loop;
+  Record last_record{};
+};
+
+}  // namespace wavecue::rt::test

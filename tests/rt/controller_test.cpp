@@ -1,0 +1,129 @@
+// The controller's per-cycle functions on a fake clock: zero allocations over thousands of
+// interleaved physics + motion cycles through the whole chain (boat model, washout, IK,
+// safety, CANopen master, six emulated legs), and helm input -> setpoint frame within 2 cycles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "alloc_counter.hpp"
+#include "chain_fixture.hpp"
+
+namespace wavecue::rt {
+namespace {
+
+using test::Chain;
+
+safety::SafetyState state_of(const Chain& c) { return c.safety->state(); }
+
+// Runs until ENGAGED (bring-up over CANopen, then the engage ramp), bounded.
+bool run_until_engaged(Chain& c, int max_cycles) {
+  for (int i = 0; i < max_cycles; ++i) {
+    c.cycle();
+    if (state_of(c) == safety::SafetyState::kEngaged) return true;
+  }
+  return false;
+}
+
+TEST(Controller, BringsUpDrivesAndEngages) {
+  auto c = std::make_unique<Chain>();
+  ASSERT_TRUE(run_until_engaged(*c, 20000))
+      << "state " << safety::to_string(state_of(*c)) << ", master phase "
+      << canopen::to_string(c->master->phase()) << ", faults " << c->safety->output().latched_faults;
+  EXPECT_TRUE(c->master->all_enabled());
+  EXPECT_EQ(c->safety->output().latched_faults, 0u);
+}
+
+TEST(Controller, ZeroAllocationsPerCycleOverThousandsOfCycles) {
+  auto c = std::make_unique<Chain>();
+  const bool engaged = run_until_engaged(*c, 20000);
+  // Count over 5,000 cycles of the scripted buoy-circuit helm (throttle, slalom rudder),
+  // including the recorder ring, the snapshot seqlock and the master <-> legs traffic.
+  wavecue::test::AllocationCounter count;
+  for (int i = 0; i < 5000; ++i) c->cycle();
+  const auto allocs = count.allocations();
+  EXPECT_EQ(allocs, 0u);
+  EXPECT_TRUE(engaged) << "the counted cycles did not run the engaged path";
+  EXPECT_EQ(state_of(*c), safety::SafetyState::kEngaged);
+  EXPECT_GT(c->last_record.tx_frames, 5000u * 7u);  // SYNC + 6 RPDO per cycle went out
+  EXPECT_EQ(c->records->dropped(), 0u);
+}
+
+TEST(Controller, EnvironmentAndOperatorCommandsDoNotAllocateInTheLoop) {
+  auto c = std::make_unique<Chain>();
+  ASSERT_TRUE(run_until_engaged(*c, 20000));
+  // Commands are pushed from outside (console thread) - the loops only pop them.
+  wavecue::test::AllocationCounter count;
+  for (int i = 0; i < 2000; ++i) {
+    if (i == 100) c->env->push(EnvCommand{EnvKey::kWind, {8.0, 2.0, 0.0}, -1});
+    if (i == 500) c->ops->push(OpCommand{1, OpCode::kPark});
+    if (i == 1500) c->ops->push(OpCommand{2, OpCode::kEstop});
+    c->cycle();
+  }
+  EXPECT_EQ(count.allocations(), 0u);
+  OpReply r;
+  ASSERT_TRUE(c->replies->pop(r));
+  EXPECT_EQ(r.id, 1u);
+  EXPECT_TRUE(r.accepted);
+  ASSERT_TRUE(c->replies->pop(r));
+  EXPECT_EQ(r.id, 2u);
+  EXPECT_TRUE(r.accepted);
+  EXPECT_EQ(state_of(*c), safety::SafetyState::kEstop);
+}
+
+// Helm input written just before physics cycle K (best case) or just AFTER physics cycle K
+// read the helm (worst case): the motion cycle that sends the setpoint frames computed from a
+// physics step using that input is K (resp. K+1), and the latency is <= 2 cycles.
+TEST(Controller, HelmInputReachesTheSetpointFrameWithinTwoCycles) {
+  for (int worst = 0; worst < 2; ++worst) {
+    auto a = std::make_unique<Chain>(HelmSource::kFixed);
+    auto b = std::make_unique<Chain>(HelmSource::kFixed);  // twin without the change
+    ASSERT_TRUE(run_until_engaged(*a, 20000));
+    ASSERT_TRUE(run_until_engaged(*b, 20000));
+    while (b->k < a->k) b->cycle();
+    while (a->k < b->k) a->cycle();
+    for (int i = 0; i < 500; ++i) { a->cycle(); b->cycle(); }  // settle
+    const std::uint64_t K = a->k;
+    const time_ns t_input = worst ? a->physics_time(K) + 1 : a->physics_time(K) - 1;
+    HelmSample h{0.5, deg_to_rad(20.0), 2, t_input, static_cast<std::uint8_t>(HelmSource::kFixed)};
+    if (worst) {
+      a->cycle();  // physics K runs, reads the OLD helm; then the input arrives
+      b->cycle();
+      a->helm.write(h);
+    } else {
+      a->helm.write(h);
+    }
+    // The first motion cycle whose frames carry the new input:
+    std::uint64_t seen_at = 0;
+    bool differs = false;
+    for (int i = 0; i < 3 && !seen_at; ++i) {
+      a->cycle();
+      b->cycle();
+      Snapshot sa, sb;
+      ASSERT_EQ(a->snap->read(sa), ReadStatus::kOk);
+      ASSERT_EQ(b->snap->read(sb), ReadStatus::kOk);
+      if (sa.phys.helm_seq == 2) {
+        seen_at = sa.motion_cycle;
+        // The setpoints of that very cycle differ from the twin's (double, before encoding).
+        for (int l = 0; l < kLegCount; ++l) differs |= sa.legs_m[static_cast<std::size_t>(l)] != sb.legs_m[static_cast<std::size_t>(l)];
+        // Latency: input time -> this motion cycle's wake (its frames leave in this cycle).
+        const time_ns lat = sa.motion_now - t_input;
+        EXPECT_LE(lat, 2 * kNsPerMs) << (worst ? "worst" : "best") << " case";
+        EXPECT_LE(sa.helm_latency_max_cycles, 2u);
+      }
+    }
+    EXPECT_EQ(seen_at, worst ? K + 1 : K) << (worst ? "worst" : "best") << " case";
+    EXPECT_TRUE(differs) << "the helm change did not change the setpoints of that cycle";
+  }
+}
+
+TEST(Controller, RecordsCarryTheCycleState) {
+  auto c = std::make_unique<Chain>();
+  for (int i = 0; i < 300; ++i) c->cycle();
+  EXPECT_EQ(c->last_record.cycle, 299u);
+  EXPECT_EQ(c->last_record.physics_step, 300u);
+  EXPECT_TRUE(std::isfinite(c->last_record.leg0_m));
+  EXPECT_GT(c->last_record.leg0_m, 0.3);
+}
+
+}  // namespace
+}  // namespace wavecue::rt
