@@ -1,6 +1,46 @@
+// `wavecue certify`: the certification battery (src/certify, docs/safety.md).
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
 #include "commands.hpp"
+#include "wavecue/certify/certify.hpp"
+#include "wavecue/kinematics/platform_config.hpp"
+#include "wavecue/safety/safety_config.hpp"
+
+#ifndef WAVECUE_SOURCE_DIR_APP
+#define WAVECUE_SOURCE_DIR_APP "."
+#endif
 
 namespace wavecue::app {
-// Filled in by the safety subsystem.
-void add_safety_commands(CLI::App& /*app*/) {}
+
+void add_safety_commands(CLI::App& app) {
+  auto* c = app.add_subcommand("certify", "run the certification battery (safety layer limits)");
+  struct Opts {
+    std::string scenarios, report, platform, safety, cueing;
+  };
+  static Opts o;
+  o.scenarios = "config/scenarios";
+  o.platform = kinematics::default_platform_config_path();
+  o.safety = safety::default_safety_config_path();
+  o.cueing = "config/cueing/default.yaml";
+  c->add_option("--scenarios", o.scenarios, "directory of scenario YAML files")->capture_default_str();
+  c->add_option("--report", o.report, "directory for report.md, summary.json, CSV")->required();
+  c->add_option("--platform", o.platform, "platform config")->capture_default_str();
+  c->add_option("--safety", o.safety, "safety config")->capture_default_str();
+  c->add_option("--cueing", o.cueing, "cueing config")->capture_default_str();
+  c->callback([] {
+    const auto res = certify::run_battery(o.scenarios, o.report, o.platform, o.safety, o.cueing);
+    int failed = 0;
+    for (const auto& r : res) {
+      std::printf("%-28s %8llu cycles  %-5s  %s\n", r.name.c_str(),
+                  static_cast<unsigned long long>(r.cycles), r.pass ? "pass" : "FAIL",
+                  r.first_violation.c_str());
+      failed += r.pass ? 0 : 1;
+    }
+    std::printf("report: %s/report.md (%d of %zu scenarios failed)\n", o.report.c_str(), failed, res.size());
+    if (failed) std::exit(1);
+  });
+}
+
 }  // namespace wavecue::app

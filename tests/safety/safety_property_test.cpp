@@ -5,7 +5,7 @@
 // acceleration, workspace); any violation fails the test with the cycle and the value.
 #include <gtest/gtest.h>
 
-#include "hostile.hpp"
+#include "wavecue/certify/hostile.hpp"
 #include "rig.hpp"
 
 using namespace wavecue;
@@ -22,7 +22,7 @@ void hostile_run(std::uint64_t seed, int cycles, Tally& tally) {
   // emitted samples), legs = IK(pose), stroke WITH margin, leg speed and acceleration. (The
   // leg-space look-ahead is checked, not proved: safety_layer.hpp.)
   test::Rig r;
-  test::Hostile h(seed);
+  certify::Hostile h(seed);
   std::int64_t fault_left = 0, fb_left = 0, ovr_left = 0;
   for (std::int64_t k = 0; k < cycles; ++k) {
     const bool bump = h.cue(r.in, k);

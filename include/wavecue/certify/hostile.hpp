@@ -10,7 +10,8 @@
 
 #include "wavecue/safety/safety_layer.hpp"
 
-namespace wavecue::safety::test {
+namespace wavecue::certify {
+using namespace wavecue::safety;
 
 class Hostile {
  public:
@@ -96,4 +97,4 @@ class Hostile {
   double freq_ = 1, sign_ = 1;
 };
 
-}  // namespace wavecue::safety::test
+}  // namespace wavecue::certify

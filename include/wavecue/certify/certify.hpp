@@ -1,0 +1,56 @@
+#pragma once
+// Certification battery: runs scenario files (config/scenarios/*.yaml) faster than real time
+// through cueing (classical washout) → kinematics → safety, with ideal drives answering, and
+// measures every emitted setpoint of every cycle against the limits with the independent
+// SetpointMonitor. Per scenario and per limit: limit, largest value reached, margin, pass/fail.
+// Writes <report>/<scenario>.csv (every cycle), summary.json, report.md (docs/safety.md).
+//
+// Inputs (`input.kind`):
+//   manoeuvre  a synthetic boat motion from cueing::make_manoeuvre (acceleration, braking,
+//              turn, waves, surge_step, rest), through the washout
+//   hostile    certify::Hostile (noise, NaN/inf bursts, bang-bang, steps, stale) straight to
+//              the safety layer, seed given
+//   sine       per-axis amplitude (SI) and frequency straight to the safety layer
+//   steps      a list of poses, each held for hold_s
+//   corpus     a libFuzzer input file (tests/fuzz/safety_fuzz.cpp format) replayed
+// Faults (`faults:` list): stale, overrun, estop, feedback_lost, drive_fault, nan, each over a
+// time window; `expect:` optionally names the fault that must latch and the final state.
+// The physics model (physics → cueing) is not in main yet: scenarios that need it are not in
+// the battery (docs/safety.md says which).
+
+#include <string>
+#include <vector>
+
+namespace wavecue::certify {
+
+struct LimitRow {
+  std::string quantity;  // e.g. "roll acceleration"
+  std::string unit;
+  double limit = 0;
+  double peak = 0;       // largest value reached
+  double margin = 0;     // limit - peak (>= 0 passes)
+  bool pass = true;
+};
+
+struct ScenarioResult {
+  std::string name, description, file, csv;
+  std::uint64_t cycles = 0;
+  double sim_s = 0, wall_s = 0;
+  std::vector<LimitRow> rows;
+  std::uint64_t violations = 0;
+  std::string first_violation;
+  std::string final_state, faults_seen;
+  bool expectation_met = true;
+  std::string expectation;
+  bool pass = true;
+};
+
+/// Runs every *.yaml in `scenarios_dir` (sorted), writes the report into `report_dir`.
+/// Returns the results; throws config::ConfigError for a bad scenario file.
+std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir,
+                                        const std::string& report_dir,
+                                        const std::string& platform_file,
+                                        const std::string& safety_file,
+                                        const std::string& cueing_file);
+
+}  // namespace wavecue::certify

@@ -1,0 +1,353 @@
+// Certification battery (certify.hpp).
+#include "wavecue/certify/certify.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <cstring>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "wavecue/certify/hostile.hpp"
+#include "wavecue/config/node.hpp"
+#include "wavecue/cueing/config.hpp"
+#include "wavecue/cueing/manoeuvres.hpp"
+#include "wavecue/cueing/washout.hpp"
+#include "wavecue/kinematics/stewart.hpp"
+#include "wavecue/safety/monitor.hpp"
+#include "wavecue/safety/safety_config.hpp"
+#include "wavecue/safety/safety_layer.hpp"
+
+namespace wavecue::certify {
+namespace {
+
+namespace fs = std::filesystem;
+using config::Node;
+using namespace wavecue::safety;
+
+struct FaultSpec {
+  std::string kind;
+  double from_s = 0, to_s = 0;
+  int leg = 0;
+};
+
+struct Scenario {
+  std::string name, description, file;
+  double duration_s = 10;
+  std::string kind;
+  std::string manoeuvre;
+  std::uint64_t seed = 1;
+  std::array<double, 6> amp{}, freq{};
+  std::vector<std::array<double, 6>> steps;
+  double hold_s = 1;
+  std::string corpus;
+  double engage_at_s = 0, park_at_s = -1, cue_delay_s = 0;
+  std::vector<FaultSpec> faults;
+  std::string expect_fault, expect_state;
+};
+
+const char* const kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+std::array<double, 6> read_dofs(const Node& n, const std::string& key, bool angles_deg) {
+  const auto v = n.vec<6>(key, -1e6, 1e6);
+  std::array<double, 6> out = v;
+  if (angles_deg)
+    for (int i = 3; i < 6; ++i) out[i] = deg_to_rad(v[i]);
+  return out;
+}
+
+Scenario load_scenario(const std::string& path) {
+  const Node root = Node::load_file(path);
+  Scenario s;
+  s.file = path;
+  s.name = root.text("name");
+  s.description = root.text_or("description", "");
+  s.duration_s = root.number("duration_s", 0.01, 3600);
+  s.engage_at_s = root.number_or("engage_at_s", 0.0, 0.0, 3600);
+  s.park_at_s = root.number_or("park_at_s", -1.0, -1.0, 3600);
+  s.cue_delay_s = root.number_or("cue_delay_s", 4.0, 0.0, 3600);  // engage ramp first
+  const Node in = root.child("input");
+  s.kind = in.choice("kind", {"manoeuvre", "hostile", "sine", "steps", "corpus"});
+  if (s.kind == "manoeuvre") s.manoeuvre = in.text("manoeuvre");
+  if (s.kind == "hostile") s.seed = static_cast<std::uint64_t>(in.integer("seed", 0, 1'000'000'000));
+  if (s.kind == "sine") {
+    s.amp = read_dofs(in, "amplitude_m_deg", true);
+    s.freq = in.vec<6>("frequency_hz", 0.0, 500.0);
+  }
+  if (s.kind == "steps") {
+    for (const Node& st : in.items("poses", 1, 1000)) s.steps.push_back(read_dofs(st, "pose_m_deg", true));
+    s.hold_s = in.number("hold_s", 0.001, 3600);
+  }
+  if (s.kind == "corpus") s.corpus = in.text("file");
+  if (root.has("faults")) {
+    for (const Node& f : root.items("faults", 0, 100)) {
+      FaultSpec fs_;
+      fs_.kind = f.choice("kind", {"stale", "overrun", "estop", "feedback_lost", "drive_fault", "nan"});
+      fs_.from_s = f.number("from_s", 0, 3600);
+      fs_.to_s = f.number_or("to_s", fs_.from_s + 0.001, 0, 3600);
+      fs_.leg = static_cast<int>(f.integer_or("leg", 0, 0, 5));
+      s.faults.push_back(fs_);
+    }
+  }
+  if (auto e = root.child_opt("expect")) {
+    s.expect_fault = e->text_or("fault", "");
+    s.expect_state = e->text_or("final_state", "");
+  }
+  root.finish();
+  return s;
+}
+
+bool active(const Scenario& s, const char* kind, double t, int* leg = nullptr) {
+  for (const auto& f : s.faults)
+    if (f.kind == kind && t >= f.from_s && t < f.to_s) {
+      if (leg) *leg = f.leg;
+      return true;
+    }
+  return false;
+}
+
+std::string fmt(double v, int prec = 4) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", prec, v);
+  return b;
+}
+
+ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
+                       const kinematics::Stewart& kin, const SafetyConfig& cfg,
+                       const cueing::CueingConfig& ccfg, const std::string& report_dir) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  ScenarioResult res;
+  res.name = sc.name;
+  res.description = sc.description;
+  res.file = sc.file;
+  SafetyLayer layer(cfg, kin);
+  SetpointMonitor mon(cfg, kin, true);
+  cueing::ClassicalWashout washout(ccfg);
+  const double T = to_seconds(cfg.period_ns);
+  const std::int64_t n_cycles = static_cast<std::int64_t>(std::llround(sc.duration_s / T));
+
+  cueing::Manoeuvre man;
+  if (sc.kind == "manoeuvre") man = cueing::make_manoeuvre(sc.manoeuvre, T);
+  Hostile hostile(sc.seed);
+  std::vector<unsigned char> corpus;
+  if (sc.kind == "corpus") {
+    std::ifstream f(sc.corpus, std::ios::binary);
+    if (!f) throw std::runtime_error(sc.file + ": input.file: cannot open " + sc.corpus);
+    corpus.assign(std::istreambuf_iterator<char>(f), {});
+  }
+
+  res.csv = report_dir + "/" + sc.name + ".csv";
+  std::FILE* csv = std::fopen(res.csv.c_str(), "w");
+  if (!csv) throw std::runtime_error("cannot write " + res.csv);
+  std::fprintf(csv, "t_s,state,drive,span_start,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"
+                    "l0_m,l1_m,l2_m,l3_m,l4_m,l5_m,cue_x_m,cue_y_m,cue_z_m,cue_roll_rad,"
+                    "cue_pitch_rad,cue_yaw_rad,faults\n");
+
+  SafetyInput in{};
+  in.now = 0;
+  in.have_feedback = true;
+  in.leg_actual_m = kin.inverse(pf.settled_pose);
+  std::array<LegLengths, kHistory> hist{};
+  for (auto& h : hist) h = in.leg_actual_m;
+  std::uint32_t seen = 0;
+  bool engaged_cmd = false, parked_cmd = false, estop_done = false;
+  std::size_t corpus_off = 0;
+  int corpus_rep = 0;
+  for (std::int64_t k = 0; k < n_cycles; ++k) {
+    const double t = static_cast<double>(k) * T;
+    in.now = static_cast<time_ns>(k) * cfg.period_ns + kNsPerS;
+    // Cue.
+    bool bump = true;
+    if (sc.kind == "manoeuvre") {
+      const std::int64_t k0 = std::max<std::int64_t>(0, k - static_cast<std::int64_t>(sc.cue_delay_s / T));
+      const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(k0), man.cues.size() - 1);
+      in.cue = washout.step(man.cues[i]);
+    } else if (sc.kind == "hostile") {
+      bump = hostile.cue(in, k);
+    } else if (sc.kind == "sine") {
+      std::array<double, 6> c{};
+      for (int i = 0; i < 6; ++i) c[i] = sc.amp[i] * std::sin(2 * M_PI * sc.freq[i] * t);
+      in.cue = PlatformPose::from_array(c);
+    } else if (sc.kind == "steps") {
+      const std::size_t i = static_cast<std::size_t>(t / sc.hold_s) % sc.steps.size();
+      in.cue = PlatformPose::from_array(sc.steps[i]);
+    } else if (sc.kind == "corpus" && corpus.size() >= 56) {
+      const unsigned char* r = corpus.data() + corpus_off;
+      double c[6];
+      std::memcpy(c, r + 8, sizeof c);
+      in.cue = PlatformPose{c[0], c[1], c[2], c[3], c[4], c[5]};
+      bump = (r[0] & 1) != 0;
+      if (++corpus_rep >= 1 + (r[2] & 63)) {
+        corpus_rep = 0;
+        corpus_off += 56;
+        if (corpus_off + 56 > corpus.size()) corpus_off = 0;
+      }
+    }
+    if (active(sc, "nan", t)) in.cue.roll_rad = std::numeric_limits<double>::quiet_NaN();
+    if (bump && !active(sc, "stale", t)) ++in.cue_seq;
+    // Operator.
+    const char* why = nullptr;
+    if (!engaged_cmd && t >= sc.engage_at_s && layer.state() == SafetyState::kSettled)
+      engaged_cmd = layer.command(OperatorCommand::kEngage, in.now, &why);
+    if (!parked_cmd && sc.park_at_s >= 0 && t >= sc.park_at_s)
+      parked_cmd = layer.command(OperatorCommand::kPark, in.now, &why);
+    if (!estop_done && active(sc, "estop", t)) estop_done = layer.command(OperatorCommand::kEstop, in.now, &why);
+    // Drives (ideal: actual = command of feedback_delay_cycles ago) and injected faults.
+    const int d = cfg.feedback_delay_cycles;
+    in.leg_actual_m = k > d ? hist[static_cast<std::size_t>((k - 1 - d) % kHistory)] : layer.output().legs_m;
+    int leg = 0;
+    in.have_feedback = !active(sc, "feedback_lost", t, &leg);
+    in.overrun = active(sc, "overrun", t);
+    in.drive_fault_mask = active(sc, "drive_fault", t, &leg) ? (1u << leg) : 0u;
+    const SafetyOutput& o = layer.step(in);
+    hist[static_cast<std::size_t>(k % kHistory)] = o.legs_m;
+    seen |= o.latched_faults;
+    mon.observe(o);
+    std::fprintf(csv, "%.6f,%s,%s,%d", t, to_string(o.state), to_string(o.drive), o.span_start ? 1 : 0);
+    for (double v : o.pose.as_array()) std::fprintf(csv, ",%.17g", v);
+    for (double v : o.legs_m) std::fprintf(csv, ",%.17g", v);
+    for (double v : in.cue.as_array()) std::fprintf(csv, ",%.9g", v);
+    std::fprintf(csv, ",%u\n", o.latched_faults);
+  }
+  std::fclose(csv);
+
+  res.cycles = static_cast<std::uint64_t>(n_cycles);
+  res.sim_s = static_cast<double>(n_cycles) * T;
+  res.violations = mon.violations();
+  if (res.violations) res.first_violation = std::string(mon.first_violation()) + " at cycle " +
+                                            std::to_string(mon.first_violation_cycle());
+  res.final_state = to_string(layer.state());
+  for (int f = 0; f < kFaultCount; ++f)
+    if (seen & (1u << f)) res.faults_seen += std::string(res.faults_seen.empty() ? "" : " ") + to_string(static_cast<Fault>(f));
+  // Limits table.
+  const MonitorPeaks& p = mon.peaks();
+  auto add = [&](std::string q, std::string unit, double limit, double peak, bool lower = false) {
+    LimitRow r{std::move(q), std::move(unit), limit, peak, lower ? peak - limit : limit - peak, true};
+    r.pass = r.margin >= -1e-9 * std::max(1.0, std::fabs(limit));
+    res.rows.push_back(r);
+  };
+  for (int i = 0; i < 6; ++i) {
+    const bool ang = i >= 3;
+    const double s = ang ? rad_to_deg(1.0) : 1.0;
+    const std::string u = ang ? "deg" : "m";
+    const AxisLimits& L = cfg.axis[i];
+    add(std::string(kDof[i]) + " |position| engaged (Table 1)", u, L.x_hi * s, p.pos_abs[i] * s);
+    add(std::string(kDof[i]) + " |velocity|", u + "/s", L.v_max * s, p.vel[i] * s);
+    add(std::string(kDof[i]) + " |acceleration|", u + "/s^2", L.a_max * s, p.acc[i] * s);
+    add(std::string(kDof[i]) + " |jerk|", u + "/s^3", L.j_max * s, p.jerk[i] * s);
+  }
+  add("leg length min (stroke - margin)", "m", cfg.leg_lo_m, p.leg_min, true);
+  add("leg length max (stroke - margin)", "m", cfg.leg_hi_m, p.leg_max);
+  add("leg |speed|", "m/s", cfg.leg_speed_max_m_s, p.leg_speed);
+  add("leg |acceleration|", "m/s^2", cfg.leg_accel_max_m_s2, p.leg_acc);
+  if (cfg.check_workspace) {
+    add("joint cone margin (min)", "deg", 0.0, rad_to_deg(p.min_cone_margin_rad), true);
+    add("leg-leg clearance margin (min)", "m", 0.0, p.min_clearance_m, true);
+  }
+  res.pass = res.violations == 0;
+  for (const auto& r : res.rows) res.pass = res.pass && r.pass;
+  if (!sc.expect_fault.empty()) {
+    res.expectation = "fault " + sc.expect_fault + " latches";
+    bool hit = false;
+    for (int f = 0; f < kFaultCount; ++f)
+      hit = hit || ((seen & (1u << f)) && sc.expect_fault == to_string(static_cast<Fault>(f)));
+    res.expectation_met = hit;
+  }
+  if (!sc.expect_state.empty()) {
+    res.expectation += std::string(res.expectation.empty() ? "" : ", ") + "final state " + sc.expect_state;
+    res.expectation_met = res.expectation_met && sc.expect_state == res.final_state;
+  }
+  res.pass = res.pass && res.expectation_met;
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace
+
+std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const std::string& report_dir,
+                                        const std::string& platform_file,
+                                        const std::string& safety_file,
+                                        const std::string& cueing_file) {
+  const auto pf = kinematics::load_platform_config(platform_file);
+  const kinematics::Stewart kin(pf);
+  const SafetyConfig cfg = load_safety_file(safety_file, pf);
+  const cueing::CueingConfig ccfg = cueing::load_cueing_file(cueing_file);
+  if (!fs::is_directory(scenarios_dir)) throw std::runtime_error(scenarios_dir + ": not a directory of scenario files");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(scenarios_dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw std::runtime_error(scenarios_dir + ": no *.yaml scenario files");
+  fs::create_directories(report_dir);
+  std::vector<Scenario> scs;
+  for (const auto& f : files) scs.push_back(load_scenario(f));  // all validated before running
+  std::vector<ScenarioResult> out;
+  for (const auto& s : scs) out.push_back(run_one(s, pf, kin, cfg, ccfg, report_dir));
+
+  // JSON and Markdown.
+  nlohmann::json j;
+  j["platform"] = platform_file;
+  j["safety"] = safety_file;
+  j["cueing"] = cueing_file;
+  j["period_s"] = to_seconds(cfg.period_ns);
+  bool all = true;
+  for (const auto& r : out) {
+    nlohmann::json s;
+    s["name"] = r.name;
+    s["description"] = r.description;
+    s["file"] = r.file;
+    s["csv"] = fs::path(r.csv).filename().string();
+    s["cycles"] = r.cycles;
+    s["sim_s"] = r.sim_s;
+    s["wall_s"] = r.wall_s;
+    s["violations"] = r.violations;
+    s["first_violation"] = r.first_violation;
+    s["final_state"] = r.final_state;
+    s["faults_seen"] = r.faults_seen;
+    s["expectation"] = r.expectation;
+    s["expectation_met"] = r.expectation_met;
+    s["pass"] = r.pass;
+    for (const auto& row : r.rows)
+      s["limits"].push_back({{"quantity", row.quantity}, {"unit", row.unit}, {"limit", row.limit},
+                             {"peak", row.peak}, {"margin", row.margin}, {"pass", row.pass}});
+    j["scenarios"].push_back(s);
+    all = all && r.pass;
+  }
+  j["pass"] = all;
+  std::ofstream(report_dir + "/summary.json") << j.dump(2) << "\n";
+  std::ofstream md(report_dir + "/report.md");
+  md << "# wavecue certification report\n\n"
+     << "Chain: synthetic boat motion → classical washout (" << cueing_file << ") → Stewart "
+        "kinematics (" << platform_file << ") → safety layer (" << safety_file
+     << "), ideal drives answering with the command of " << cfg.feedback_delay_cycles
+     << " cycles ago. Every cycle's setpoints are in the CSV beside this file; the figures are "
+        "re-measured from them by an independent monitor (differences at T = "
+     << to_seconds(cfg.period_ns) * 1e3 << " ms). `scripts/plot_certify.py --check DIR` recomputes "
+        "them from the CSV.\n\n"
+     << "**Overall: " << (all ? "PASS" : "FAIL") << "**\n\n"
+     << "| scenario | cycles | sim s | wall s | final state | faults latched | expectation | result |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : out)
+    md << "| " << r.name << " | " << r.cycles << " | " << fmt(r.sim_s) << " | " << fmt(r.wall_s, 3)
+       << " | " << r.final_state << " | " << (r.faults_seen.empty() ? "-" : r.faults_seen) << " | "
+       << (r.expectation.empty() ? "-" : r.expectation + (r.expectation_met ? " (met)" : " (NOT met)"))
+       << " | " << (r.pass ? "pass" : "**FAIL**") << " |\n";
+  for (const auto& r : out) {
+    md << "\n## " << r.name << "\n\n" << r.description << " (`" << r.file << "`, CSV `"
+       << fs::path(r.csv).filename().string() << "`, plot `" << r.name << ".png`)\n\n";
+    if (r.violations) md << "Monitor violations: " << r.violations << ", first: " << r.first_violation << "\n\n";
+    md << "| limit | unit | limit | largest reached | margin | |\n|---|---|---|---|---|---|\n";
+    for (const auto& row : r.rows)
+      md << "| " << row.quantity << " | " << row.unit << " | " << fmt(row.limit, 5) << " | "
+         << fmt(row.peak, 5) << " | " << fmt(row.margin, 4) << " | " << (row.pass ? "pass" : "**FAIL**") << " |\n";
+  }
+  return out;
+}
+
+}  // namespace wavecue::certify
