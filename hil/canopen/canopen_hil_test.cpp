@@ -116,8 +116,11 @@ struct BenchRun {
     if (stretched) {
       // One virtual CPU shared by three processes: scheduling gaps of 100+ ms happen there,
       // so the heartbeat timeouts are widened with the cycle (the frames stay the same).
-      layout.heartbeat_consumer_ms = std::max(layout.heartbeat_consumer_ms, 1000);
-      layout.drive_master_timeout_ms = std::max(layout.drive_master_timeout_ms, 1000);
+      // Seen here with a load average of 14-16 on 2 cores: stalls of the whole user-mode-linux
+      // process of up to 1.25 s. So: 3 s heartbeat timeouts, 20 SYNCs before "TPDO lost".
+      layout.heartbeat_consumer_ms = std::max(layout.heartbeat_consumer_ms, 3000);
+      layout.drive_master_timeout_ms = std::max(layout.drive_master_timeout_ms, 3000);
+      layout.tpdo_lost_cycles = std::max(layout.tpdo_lost_cycles, 20);
     }
     summary["stretched"] = stretched;
     dir = artifacts_dir();
@@ -304,8 +307,10 @@ TEST(HilCanopen, InjectedFaultsAreReported) {
   r.inject("1 fault 8976");            // leg 1: over-current 0x2310
   r.inject("2 silent_heartbeat");      // leg 2: heartbeat stops
   r.inject("3 lose_frames 1.0");       // leg 3: every frame lost
-  r.inject("4 bus_off 0 600");         // leg 4: bus-off for 600 ms
-  run_for(1.2);
+  // Inside user-mode-linux the timeouts are stretched (3 s heartbeat, 20 SYNCs): wait longer.
+  const bool uml = in_uml();
+  r.inject(uml ? "4 bus_off 0 2500" : "4 bus_off 0 600");  // leg 4: bus-off, then recovers
+  run_for(uml ? 4.5 : 1.2);
   json j = master_json(ml);
   r.summary["master"] = j;
   const auto& m = ml.m();
@@ -317,7 +322,7 @@ TEST(HilCanopen, InjectedFaultsAreReported) {
   EXPECT_TRUE(m.drive(3).faults & fault::kTpdoLost);
   EXPECT_TRUE(m.drive(3).faults & fault::kHeartbeatLost);
   EXPECT_TRUE(m.drive(4).faults & fault::kTpdoLost);
-  EXPECT_EQ(m.drive(4).last_emcy_code, kEmcyBusOffRecovered);  // back after 600 ms
+  EXPECT_EQ(m.drive(4).last_emcy_code, kEmcyBusOffRecovered);  // back after the bus-off
   EXPECT_EQ(m.drive(0).faults, 0u);
   EXPECT_EQ(m.drive(5).faults, 0u);
   // The safety layer's reaction: quick stop for all; the healthy drives obey.
@@ -363,9 +368,12 @@ TEST(HilCanopen, GarbageIsCountedAndChangesNothing) {
 
 TEST(HilCanopen, MasterKilledMidMotionLegsQuickStop) {
   BenchRun r("config/can/fd_1m5m.yaml");
+  // Natively 0.2 m/s; inside user-mode-linux the drives' watchdog is 10 stretched cycles
+  // (1 s): the legs move slower there.
+  const double v_move = in_uml() ? 0.06 : 0.2;
   const pid_t master = fork();
   if (master == 0) {
-    // The controller: bring up, then move all legs up at 0.2 m/s until killed.
+    // The controller: bring up, then move all legs up at v_move until killed.
     MasterLoop ml(r);
     if (!ml.bring_up(20.0)) _exit(3);
     const LegLengths base = ml.m().positions_m();
@@ -373,7 +381,7 @@ TEST(HilCanopen, MasterKilledMidMotionLegsQuickStop) {
       MasterCommand c;
       c.command = DriveCommand::kEnable;
       c.setpoint_m = base;
-      for (auto& x : c.setpoint_m) x += std::min(0.2 * k * to_seconds(r.period), 0.2);
+      for (auto& x : c.setpoint_m) x += std::min(v_move * k * to_seconds(r.period), 0.22);
       ml.cycle(c);
     }
   }
@@ -381,7 +389,7 @@ TEST(HilCanopen, MasterKilledMidMotionLegsQuickStop) {
   auto probe = can::CanSocket::open("vcan0");
   std::array<can::Frame, 64> rx{};
   bool moving = false, have_p0 = false;
-  std::int32_t p0 = 0;
+  std::int32_t p0 = 0, last_seen = 0;
   const time_ns end = mono_now() + 25 * kNsPerS;
   while (mono_now() < end && !moving) {
     const int n = probe->receive_wait(rx.data(), 64, 100 * kNsPerMs);
@@ -394,6 +402,7 @@ TEST(HilCanopen, MasterKilledMidMotionLegsQuickStop) {
           p0 = p;
           have_p0 = true;
         }
+        last_seen = p;
         if (p - p0 > 20'000) moving = true;
       }
     }
@@ -415,10 +424,18 @@ TEST(HilCanopen, MasterKilledMidMotionLegsQuickStop) {
     const json& s = g["self_stop"];
     const double v0 = std::abs(s["velocity_at_trip_m_s"].get<double>());
     const double a = g["quick_stop_decel_m_s2"].get<double>();
-    EXPECT_GT(v0, 0.05);  // it was moving when it tripped
+    // (In CSP the drive first holds the last target it got, so it may already be slow when
+    // its watchdog trips; the bound below covers both.)
     EXPECT_GE(s["standstill_after_s"].get<double>(), 0.0);
     EXPECT_LE(s["max_decel_m_s2"].get<double>(), a + 1e-9);  // within the drive's limit
     EXPECT_LE(std::abs(s["travel_after_trip_m"].get<double>()), v0 * v0 / (2 * a) + 1e-3);
+    if (i == 0) {
+      // From the last position the observer saw before the kill to where the leg stopped:
+      // at most two cycles of motion plus a full-speed quick stop, plus 2 mm.
+      const double seen = static_cast<double>(last_seen) * kPositionUnit_m;
+      const double bound = v_move * 2 * to_seconds(r.period) + v_move * v_move / (2 * a) + 0.002;
+      EXPECT_LE(std::abs(g["length_m"].get<double>() - seen), bound);
+    }
     EXPECT_TRUE(g["last_emcy"] == kEmcySyncLost || g["last_emcy"] == kEmcyHeartbeat);
   }
 }
@@ -434,6 +451,9 @@ TEST(HilCanopen, BusLoadAgreesWithCanbusload) {
   const std::string out = r.dir + "/canbusload.txt";
   const pid_t cbl = spawn_sh("exec stdbuf -oL canbusload vcan0@1000000 vcan1@1000000 > " + out);
   const time_ns t0 = mono_now();
+  timespec rt{};
+  clock_gettime(CLOCK_REALTIME, &rt);
+  const double real_start = static_cast<double>(rt.tv_sec) + 1e-9 * static_cast<double>(rt.tv_nsec);
   const std::uint64_t c0 = ml.cycles;
   while (mono_now() - t0 < 8 * kNsPerS) ml.cycle(hold);
   const double secs = to_seconds(mono_now() - t0);
@@ -465,7 +485,7 @@ TEST(HilCanopen, BusLoadAgreesWithCanbusload) {
     char iface[16] = {}, rest[256] = {};
     double ts = 0;
     if (std::sscanf(line.c_str(), "(%lf) %15s %255s", &ts, iface, rest) != 3) continue;
-    if (std::string(iface) != "vcan0") continue;
+    if (std::string(iface) != "vcan0" || ts < real_start) continue;  // steady state only
     can::Frame fr;
     if (!can::parse_frame(rest, fr)) continue;
     log_frames += 1;

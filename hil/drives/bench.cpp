@@ -159,9 +159,9 @@ int run_drives(const DrivesOptions& o) {
     p.fd = bus.fd;
     p.brs = bus.brs;
     p.initial_stroke_m = o.legs.initial_stroke_m[i];
-    // A stretched cycle (user-mode-linux) stretches the watchdog with it: 10 periods.
+    // A stretched cycle (user-mode-linux) stretches the watchdog with it: 20 periods.
     if (o.period_override_ns > 0)
-      p.watchdog_ms = std::max(p.watchdog_ms, 10.0 * static_cast<double>(period) / 1e6);
+      p.watchdog_ms = std::max(p.watchdog_ms, 20.0 * static_cast<double>(period) / 1e6);  // 1 s at 50 ms
     legs.emplace_back(L.node_ids[i], p);
   }
   int ctl = -1;
