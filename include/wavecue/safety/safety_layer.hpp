@@ -151,8 +151,10 @@ class SafetyLayer {
 
   /// One cycle. Never throws, never allocates.
   const SafetyOutput& step(const SafetyInput& in) noexcept;
-  /// Operator command; takes effect in the next step(). Returns false and sets *why (a static
-  /// string) if it is not valid in the current state, and then changes nothing.
+  /// Operator command. The state changes at once (state() shows it); the motion it starts
+  /// happens in the following step() calls. Call from the thread that calls step(). Returns
+  /// false and sets *why (a static string) if it is not valid in the current state, and then
+  /// changes nothing. `estop` is never refused.
   bool command(OperatorCommand c, time_ns now, const char** why) noexcept;
 
   const SafetyOutput& output() const noexcept { return out_; }
