@@ -1,0 +1,83 @@
+# Duarry Brio 620 RIB with a Suzuki DF140 four-stroke (140 hp) — the boat of Casas et al.
+# (GRAPP 2012), Table 2, read with the units below and calibrated (docs/physics.md, "Units" and
+# "Calibration"). Every value here is checked at load (range, type; unknown keys refused).
+#
+# UNITS — Table 2 read literally in SI (every angular speed in rad/s) cannot work: k2*w alone
+# exceeds the whole torque curve above ~25 rad/s, the engine cannot even idle, and 18.5 kg m^2
+# would need ~40 s to spin up. The reading taken here:
+#  * the tables keep Table 2's rpm on their x axis (converted to rad/s at load);
+#  * in the engine equations (8)-(10) angular speed and acceleration are in REVOLUTIONS
+#    (rev/s, rev/s^2): k2 [N m per rev/s], k3 and I [N m per rev/s^2]; the loader divides by
+#    2 pi to get SI. 18.5 N m per rev/s^2 = 2.94 kg m^2: the engine spins up in ~3-4 s;
+#  * the helix advance ratio C_a is per rpm: F = eta * rpm_h * 1.9 N — 4.0 kN at 6000 rpm,
+#    about the thrust a 140 hp outboard gives at 35-40 kn (103 kW * 0.55 / 20 m/s ~ 2.8 kN).
+hull:
+  shape: rib
+  voxel:
+    target_cubes: 549            # the paper's setting; try 4000 or 20000
+  regions:
+    - {name: tubes, density_kg_m3: 150, inflatable: true}   # Table 2
+    - {name: rigid, density_kg_m3: 500}                     # Table 2
+  rib:
+    length_m: 6.2
+    beam_m: 2.5
+    tube_diameter_m: 0.5
+    deadrise_deg: 22
+  point_masses:
+    - {name: engine, mass_kg: 186, position_m: [-0.35, 0.0, -0.45]}   # DF140 on the transom
+    - {name: crew, mass_kg: 160, position_m: [3.0, 0.0, -0.7]}        # two people at the console
+  helix_point_m: [-0.35, 0.0, 0.25]     # propeller: behind the transom, below the keel line
+
+forces:
+  water_density_kg_m3: 1025
+  air_density_kg_m3: 1.225
+  air_drag_xyz: [0.8, 0.1, 0.6]    # CALIBRATED. Table 2: (8, 1, 6); see below
+  water_drag_xyz: [0.2, 7, 1]      # CALIBRATED x. Table 2: (0.5, 7, 1); see docs/physics.md
+  # Water drag ~ u (|u| + v0): v0 adds a linear part (addition: wave-radiation damping, so the
+  # boat settles at rest; 2 % more drag at 40 kn). 0 = the paper's pure quadratic drag.
+  water_drag_linear_speed_m_s: 0.5
+  # Planing lift (an addition to the paper, docs/physics.md): wetted bottom faces get
+  # F = 1/2 rho C_L A |u_t| (-u_z)+ upwards. 0 switches it off.
+  planing_lift: 2.0
+  planing_angle_deg: 0.0          # built-in bottom angle of attack (0: lift from trim only)
+  waterline_table_intervals: 16    # per-step waterline table (exact at the samples)
+  shadow_range_m: 50               # wind-shadow rays reach this far
+
+engine:
+  full_throttle_torque_rpm_N_m: [[500, 50], [2000, 300], [5000, 500], [7000, 200]]  # Table 2
+  constant_friction_N_m: 20              # Table 2 (k1)
+  speed_friction_N_m_per_rev_s: 3.3      # CALIBRATED k2. Table 2: 2 (-> 6,700 rpm flat out)
+  accel_friction_N_m_per_rev_s2: 0.1     # Table 2 (k3), read per rev/s^2
+  inertia_N_m_per_rev_s2: 12.0           # CALIBRATED. Table 2: 18.5 (read per rev/s^2)
+  idle_rpm: 800                          # addition: idle governor (throttle 0 holds 800 rpm)
+  idle_governor_gain_N_m_per_rpm: 1.0
+  rev_limit_rpm: 6300                    # DF140 limiter (no torque above)
+
+propeller:
+  steering_x_deg: [[-60, -1], [-30, -0.5], [0, 0], [30, 0.5], [60, 1]]     # Table 2 (x)
+  steering_y_deg: [[-60, -1], [-30, -1], [0, -1], [30, -1], [60, -1]]      # Table 2 (y)
+  max_rudder_deg: 60
+  efficiency_rpm: [[500, 0.8], [2000, 0.9], [5000, 0.5], [7000, 0.2]]      # Table 2
+  differential_ratio: 1                  # Table 2
+  advance_ratio_N_per_rpm: 1.9           # Table 2, read per rpm
+  reverse_factor: 0.6                    # addition: astern thrust = 0.6 x ahead
+  neutral_throttle: 0.02                 # |throttle| below this: neutral
+
+driver:
+  head_position_B_m: [2.6, 0.0, -1.55]   # standing at the console, head 1.55 m above the keel
+
+environment:
+  wind_W_m_s: [0, 0, 0]                  # velocity of the air (NED)
+  swell_W_m_s: [0, 0, 0]                 # water current added to the sea's own velocity
+
+initial:
+  position_W_m: [0, 0, 0]                # B origin (transom keel) on the calm surface
+  heading_deg: 0
+  speed_kn: 0
+  engine_rpm: 0                          # 0 = idle
+
+limits:
+  max_step_s: 0.005
+  max_speed_m_s: 40
+  max_rate_rad_s: 10
+  max_depth_m: 10

@@ -38,6 +38,7 @@
 #include "wavecue/core/types.hpp"
 #include "wavecue/physics/engine.hpp"
 #include "wavecue/physics/forces.hpp"
+#include "wavecue/physics/hull.hpp"
 
 namespace wavecue::physics {
 
@@ -108,8 +109,7 @@ struct InitialState {
 /// The whole boat, validated at load. Model data only (read-only once built).
 struct BoatConfig {
   std::string file;                 // where it came from (messages)
-  CubeSet cubes;                    // the hull of cubes in B (from wavecue_hull), SoA
-  std::vector<PointMass> point_masses;  // engine, crew, payload (in B)
+  HullCubes hull;                   // cubes + point masses in B (wavecue_hull, hull.hpp)
   EngineParams engine;              // engine, steering, propeller (engine.hpp)
   ForceParams forces;               // drag coefficients, densities, lift (forces.hpp)
   Eigen::Vector3d p_BH = Eigen::Vector3d(4.0, 0.0, -1.2);  // driver's head in B, m
@@ -152,6 +152,8 @@ class BoatModel {
   void set_swell(const Eigen::Vector3d& swell_W_m_s) noexcept;  // NaN ignored
   /// Marks a cube deflated (no buoyancy: a punctured tube). Out-of-range index ignored.
   void set_deflated(std::size_t cube, bool deflated) noexcept;
+  /// Every cube of a hull region (e.g. the tubes) at an inflation fraction in [0, 1].
+  void set_region_inflation(std::uint8_t region, double fraction) noexcept;
   /// Other vessels casting wind shadow (at most kMaxObstacles; extra ones ignored).
   void set_obstacles(const Obstacle* obstacles, std::size_t count) noexcept;
 
@@ -171,6 +173,8 @@ class BoatModel {
 
   /// The rigid state the integrator carries (CoM-based).
   const RigidState& rigid_state() const noexcept { return x_; }
+  /// Puts the model in rigid state `x` at time t (tests, replays). Non-finite input ignored.
+  void set_rigid_state(const RigidState& x, time_ns t) noexcept;
 
  private:
   void publish_state(const ForceResult& f, const Helm& h) noexcept;

@@ -15,10 +15,11 @@
 // config/boat/brio620.yaml beside each value and in docs/physics.md ("Units").
 //
 // Paper direction d = (x, y): y is the (backward) thrust axis, x the lateral one. In B (FRD):
-//   d_B = (d_y, -d_x, 0)    so that d = (0, -1) gives thrust straight ahead and a positive
-//   rudder angle swings the thrust to port at the stern: the boat turns to starboard (+yaw).
+//   d_B = (d_y, d_x, 0)     so that d = (0, -1) gives thrust straight ahead (F = -...d) and a
+//   positive rudder angle (d_x > 0) pushes the stern to port: the boat turns to starboard
+//   (+yaw, FRD).
 //
-// Braking: throttle < 0 engages reverse gear; the engine still turns forwards with torque
+// Gears: |T| < neutral_band is neutral (no thrust; the engine idles). Braking: throttle < 0 engages reverse gear; the engine still turns forwards with torque
 // |T| * tau_full, the propeller turns backwards and pushes astern with the forward efficiency
 // times reverse_factor (a propeller is less efficient backwards). The helmsman brakes with
 // full reverse until the boat is below 1 kn (maneuver.hpp).
@@ -45,7 +46,7 @@ struct EngineParams {
   double differential_ratio = 1.0;   // C_r
   double advance_N_s_rad = 18.14;    // C_a, thrust per rad/s of helix speed
   double reverse_factor = 0.6;       // thrust factor in reverse gear
-  double throttle_rate_per_s = 2.0;  // how fast the throttle lever can move (helm slew)
+  double neutral_band = 0.02;        // |T| below this: gear in neutral, no thrust
 };
 
 /// dw_e/dt for engine speed w (rad/s) at throttle T in [-1, 1]. noexcept, branch-light.

@@ -2,7 +2,8 @@
 // Per-cube forces of the paper (Casas et al. 2012, eqs. 1-6, 15) on a hull of N equal cubes.
 //
 // Cube i: centre c_i (B, relative to the CoM), edge a, mass m_i, exposed-face mask (faces
-// hidden by a neighbour were removed at load time by wavecue_hull). Face f has outward normal
+// hidden by a neighbour were removed at load time by wavecue_hull), inflation s_i in [0,1]
+// (scales its buoyancy: a punctured tube). Face f has outward normal
 // n_f in {+-x, +-y, +-z} of B. All cubes share R_WB, so the submerged part of every cube
 // depends only on the depth h_i of its centre below the local water surface and on the water's
 // "down" direction in B, n_B = R_WB^T e_z:
@@ -13,13 +14,17 @@
 // the height eta over one cube), then read per cube by linear interpolation.
 //
 //   weight        F = m_i g                         (1)   (sum: m g at the CoM, no moment)
-//   buoyancy      F = -rho_w g V_i e_z at c_i + S_i/V_i       (2)
+//   buoyancy      F = -rho_w g s_i V_i e_z at c_i + S_i/V_i       (2)
 //   air drag      u = wind - v_i  (wind = 0 on faces shadowed by an obstacle)   (3)
 //                 F_f = 1/2 rho_a C_a,k A_f^air (u . n_f)^2 (-n_f)  if u . n_f < 0   (4)
 //   water drag    u = swell + v_sea - v_i                                         (5)
-//                 F_f = 1/2 rho_w C_w,k A_f^sub (u . n_f)^2 (-n_f)  if u . n_f < 0  (6)
+//                 F_f = 1/2 rho_w C_w,k A_f^sub |u.n_f| (|u.n_f| + v0) (-n_f)  if u . n_f < 0  (6)
+//                 (v0 = 0 is the paper; v0 > 0 adds a linear part that stands for wave-radiation
+//                 damping, which a quadratic drag lacks at small speeds: the boat settles)
 //   planing lift  (addition, see docs) on submerged bottom faces (n_f = +z_B):
-//                 F = 1/2 rho_w C_L A_f^sub |u_t| (-u_z)_+ (-z_B),  u_t = (u_x, u_y)
+//                 F = 1/2 rho_w C_L A_f^sub |u_t| (-u_z + sin(tau0) |u_t|)_+ (-z_B),
+//                 u_t = (u_x, u_y); tau0 stands for the angle of attack the voxel stairs lose
+//                 (bow rise and rocker are flat steps in a lattice)
 //   propeller     engine.hpp (14), at the helix cube, times its submerged fraction.
 // A_f^air = exposed(f) (a^2 - A_f^sub). k = axis of f. The drag of eqs. 4 and 6 is taken on
 // the face-normal component of the apparent velocity: a face is a flat plate that resists
@@ -37,28 +42,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "wavecue/physics/hull.hpp"
+
 namespace wavecue::physics {
 
-/// Face order used everywhere: +x, -x, +y, -y, +z, -z (B axes).
-enum Face : std::uint8_t { kFacePX = 0, kFaceNX, kFacePY, kFaceNY, kFacePZ, kFaceNZ };
-inline constexpr int kFaces = 6;
-
-/// The hull as the model uses it: structure of arrays in B (origin = hull reference point).
-struct CubeSet {
-  double edge_m = 0.1;
-  std::vector<double> x_m, y_m, z_m;    // cube centres in B
-  std::vector<double> mass_kg;          // per cube (density * a^3)
-  std::vector<std::uint8_t> faces;      // bit f set = face f exposed (not hidden by a neighbour)
-  std::vector<std::uint8_t> inflatable; // 1 = tube (can be deflated)
-  std::size_t helix = 0;                // index of the helix (propeller) cube
-  std::size_t size() const noexcept { return x_m.size(); }
-};
-
-struct PointMass {
-  std::string name;
-  double mass_kg = 0.0;
-  Eigen::Vector3d p_B = Eigen::Vector3d::Zero();
-};
+// The hull (cube centres, masses, exposed faces, inflation, helix cube, point masses) is
+// wavecue_hull's HullCubes (hull.hpp); faces are indexed +x,-x,+y,-y,+z,-z as there.
 
 struct ForceParams {
   double water_density_kg_m3 = 1025.0;
@@ -67,6 +56,8 @@ struct ForceParams {
   std::array<double, 3> air_drag{8.0, 1.0, 6.0};    // C per face axis x, y, z (Table 2)
   std::array<double, 3> water_drag{0.5, 7.0, 1.0};  // C per face axis x, y, z (Table 2)
   double planing_lift = 0.0;        // C_L of the planing-lift addition (0 = paper only)
+  double water_linear_speed_m_s = 0.0;  // v0: water drag ~ u(|u| + v0) (linear damping)
+  double planing_angle_rad = 0.0;   // built-in angle of attack of the bottom (rocker, V)
   int table_intervals = 16;         // per-step V(h), S(h), A_f(h) table resolution
   double shadow_range_m = 50.0;     // rays for wind shadow reach this far
 };

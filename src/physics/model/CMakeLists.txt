@@ -1,0 +1,9 @@
+# wavecue_physics: the boat model (forces, engine, integrator, manoeuvres) on wavecue_sea/hull.
+if(NOT TARGET wavecue_sea OR NOT TARGET wavecue_hull)
+  message(STATUS "wavecue_physics: waiting for wavecue_sea and wavecue_hull; not built")
+  return()
+endif()
+wavecue_library(physics
+  SOURCES boat_model.cpp engine.cpp waterline.cpp load.cpp maneuver.cpp
+  DEPS wavecue::sea wavecue::hull wavecue::config Eigen3::Eigen)
+target_compile_definitions(wavecue_physics PRIVATE WAVECUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

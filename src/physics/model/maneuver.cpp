@@ -1,0 +1,426 @@
+#include "wavecue/physics/maneuver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace wavecue::physics {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+double wrap(double a) noexcept {
+  while (a > kPi) a -= 2 * kPi;
+  while (a < -kPi) a += 2 * kPi;
+  return a;
+}
+double speed_kn(const BoatState& s) { return s.speed_m_s() / kKnot_m_s; }
+double surge_kn(const BoatState& s) { return s.v_WB_B.x() / kKnot_m_s; }
+
+// Steps the boat, records samples, integrates distance.
+class Runner {
+ public:
+  Runner(BoatModel& b, const ManeuverOptions& o, ManeuverResult& r)
+      : boat(b), opt(o), res(r), pilot(o.gains) {}
+  BoatModel& boat;
+  const ManeuverOptions& opt;
+  ManeuverResult& res;
+  Helmsman pilot;
+  double distance = 0.0;
+  double next_record = 0.0;
+  double t0 = 0.0;           // time origin of the recorded part
+  bool recording = true;
+  std::size_t refused = 0;
+
+  const BoatState& s() const { return boat.state(); }
+  double t() const { return to_seconds(s().t); }
+  double dt() const { return to_seconds(opt.dt); }
+
+  void step(const Helm& h) {
+    const Eigen::Vector3d p0 = s().p_WB;
+    const auto r = boat.step(h, opt.dt);
+    if (!r.ok()) {
+      if (refused++ == 0) res.note = std::string("step refused: ") + to_string(r.status);
+      throw std::runtime_error("maneuver " + res.name + ": the model refused a step at t = " +
+                               std::to_string(t()) + " s (" + to_string(r.status) + ")");
+    }
+    distance += (s().p_WB - p0).head<2>().norm();
+    if (recording && t() - t0 + 1e-9 >= next_record) {
+      record();
+      next_record += opt.record_period_s;
+    }
+  }
+  void record() {
+    const BoatState& b = s();
+    res.samples.push_back({t() - t0, b.p_WB.x(), b.p_WB.y(), rad_to_deg(b.yaw_rad()),
+                           speed_kn(b), b.engine_rpm, rad_to_deg(b.roll_rad()),
+                           rad_to_deg(b.pitch_rad()), -b.p_WB.z(), b.helm.throttle,
+                           rad_to_deg(b.helm.rudder_rad)});
+  }
+  // Runs without recording (settling phases), then restarts the clock of the record.
+  void settle_then_start(double seconds, const auto& helm_fn) {
+    recording = false;
+    const double end = t() + seconds;
+    while (t() < end) step(helm_fn());
+    recording = true;
+    t0 = t();
+    next_record = 0.0;
+    distance = 0.0;
+    record();
+  }
+  Helm hold(double v_kn, double psi, double lo = -1.0, double hi = 1.0) {
+    return {pilot.throttle_for_speed(s(), v_kn, dt(), lo, hi), pilot.rudder_for_heading(s(), psi)};
+  }
+};
+
+void add(ManeuverResult& r, const std::string& k, double v) { r.figures.emplace_back(k, v); }
+
+// Boat put on the calm surface at rest, engine idling, settled for 30 s in neutral.
+void settle_float(Runner& R, double seconds = 30.0) {
+  R.settle_then_start(seconds, [] { return Helm{0.0, 0.0}; });
+}
+
+void run_float(Runner& R) {
+  settle_float(R, 10.0);
+  const double end = R.t() + 20.0;
+  while (R.t() < end) R.step({0.0, 0.0});
+  const BoatState& s = R.s();
+  add(R.res, "draft_m", s.p_WB.z());
+  add(R.res, "trim_deg", rad_to_deg(s.pitch_rad()));
+  add(R.res, "heel_deg", rad_to_deg(s.roll_rad()));
+  add(R.res, "submerged_volume_m3", s.forces.submerged_volume_m3);
+  add(R.res, "mass_kg", R.boat.mass_kg());
+}
+
+void run_accel(Runner& R) {
+  settle_float(R, 20.0);
+  double t25 = std::numeric_limits<double>::quiet_NaN(), d25 = t25;
+  const double start = R.t();
+  while (R.t() - start < 60.0) {
+    R.step({1.0, R.pilot.rudder_for_heading(R.s(), 0.0)});
+    if (std::isnan(t25) && speed_kn(R.s()) >= 25.0) {
+      t25 = R.t() - start;
+      d25 = R.distance;
+      break;
+    }
+  }
+  for (int i = 0; i < 3000; ++i) R.step({1.0, R.pilot.rudder_for_heading(R.s(), 0.0)});
+  if (std::isnan(t25)) {
+    R.res.completed = false;
+    R.res.note = "25 kn not reached in 60 s";
+  }
+  add(R.res, "time_to_25kn_s", t25);
+  add(R.res, "distance_m", d25);
+}
+
+void run_cruise(Runner& R, double v_kn, double settle_s, double measure_s) {
+  settle_float(R, 5.0);
+  double end = R.t() + settle_s;
+  while (R.t() < end) R.step(R.hold(v_kn, 0.0));
+  double sv = 0.0, sr = 0.0, st = 0.0;
+  std::size_t n = 0;
+  end = R.t() + measure_s;
+  while (R.t() < end) {
+    R.step(R.hold(v_kn, 0.0));
+    sv += speed_kn(R.s());
+    sr += R.s().engine_rpm;
+    st += R.s().helm.throttle;
+    ++n;
+  }
+  add(R.res, "mean_speed_kn", sv / static_cast<double>(n));
+  add(R.res, "rpm", sr / static_cast<double>(n));
+  add(R.res, "throttle", st / static_cast<double>(n));
+}
+
+void run_brake(Runner& R) {
+  settle_float(R, 5.0);
+  double end = R.t() + 40.0;
+  while (R.t() < end) R.step(R.hold(25.0, 0.0));
+  const double start = R.t();
+  R.distance = 0.0;
+  const double v0 = speed_kn(R.s());
+  double stop_t = std::numeric_limits<double>::quiet_NaN(), stop_d = stop_t;
+  while (R.t() - start < 60.0) {
+    R.step({-1.0, R.pilot.rudder_for_heading(R.s(), 0.0)});
+    if (speed_kn(R.s()) < 1.0) {
+      stop_t = R.t() - start;
+      stop_d = R.distance;
+      break;
+    }
+  }
+  for (int i = 0; i < 2000; ++i) R.step({0.0, 0.0});
+  if (std::isnan(stop_t)) {
+    R.res.completed = false;
+    R.res.note = "not below 1 kn within 60 s";
+  }
+  add(R.res, "initial_speed_kn", v0);
+  add(R.res, "stop_time_s", stop_t);
+  add(R.res, "stop_distance_m", stop_d);
+}
+
+// Kasa least-squares circle fit; returns the diameter.
+double fit_diameter(const std::vector<Eigen::Vector2d>& p) {
+  if (p.size() < 3) return std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const auto& q : p) {
+    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
+    A += row * row.transpose();
+    b += row * (q.squaredNorm());
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(b);
+  const double cx = c[0] / 2, cy = c[1] / 2;
+  return 2.0 * std::sqrt(c[2] + cx * cx + cy * cy);
+}
+
+void run_turn(Runner& R) {
+  settle_float(R, 5.0);
+  double end = R.t() + 40.0;
+  double thr_sum = 0.0;
+  std::size_t thr_n = 0;
+  while (R.t() < end) {
+    const Helm h = R.hold(15.0, 0.0);
+    if (end - R.t() < 10.0) {  // the throttle that holds 15 kn: mean of the last 10 s
+      thr_sum += h.throttle;
+      ++thr_n;
+    }
+    R.step(h);
+  }
+  const double thr = thr_n ? thr_sum / static_cast<double>(thr_n) : 0.5;
+  const double max_r = R.boat.config().engine.max_rudder_rad;
+  const double start = R.t();
+  double turned = 0.0, prev = R.s().yaw_rad();
+  double roll_sum = 0.0;
+  std::size_t roll_n = 0;
+  std::vector<Eigen::Vector2d> pts;
+  double t360 = std::numeric_limits<double>::quiet_NaN();
+  while (R.t() - start < 120.0) {
+    R.step({thr, max_r});
+    const double y = R.s().yaw_rad();
+    turned += wrap(y - prev);
+    prev = y;
+    if (turned > kPi / 2) {
+      pts.emplace_back(R.s().p_WB.x(), R.s().p_WB.y());
+      roll_sum += R.s().roll_rad();
+      ++roll_n;
+    }
+    if (turned >= 2 * kPi) {
+      t360 = R.t() - start;
+      break;
+    }
+  }
+  if (std::isnan(t360)) {
+    R.res.completed = false;
+    R.res.note = "360 deg not completed in 120 s";
+  }
+  add(R.res, "turn_diameter_m", fit_diameter(pts));
+  add(R.res, "time_360_s", t360);
+  add(R.res, "roll_deg", roll_n ? rad_to_deg(roll_sum / static_cast<double>(roll_n)) : 0.0);
+  add(R.res, "throttle", thr);
+}
+
+void run_top(Runner& R) {
+  settle_float(R, 5.0);
+  const double start = R.t();
+  double sv = 0, sr = 0, sp = 0;
+  std::size_t n = 0;
+  while (R.t() - start < 60.0) {
+    R.step({1.0, R.pilot.rudder_for_heading(R.s(), 0.0)});
+    if (R.t() - start >= 55.0) {
+      sv += speed_kn(R.s());
+      sr += R.s().engine_rpm;
+      sp += R.s().pitch_rad();
+      ++n;
+    }
+  }
+  const double k = 1.0 / static_cast<double>(n);
+  add(R.res, "top_speed_kn", sv * k);
+  add(R.res, "rpm", sr * k);
+  add(R.res, "trim_deg", rad_to_deg(sp * k));
+}
+
+struct Waypoint {
+  double x, y, v_kn;
+};
+
+void run_circuit(Runner& R) {
+  // Buoys: lines at y = -10 and +10, x = 0 .. 570 (30 m apart).
+  std::vector<Eigen::Vector2d> buoys;
+  for (int line = 0; line < 2; ++line)
+    for (int k = 0; k < 20; ++k) buoys.emplace_back(30.0 * k, line == 0 ? -10.0 : 10.0);
+  for (const auto& b : buoys) R.res.buoys.emplace_back(b.x(), b.y());
+  std::vector<Waypoint> wps;
+  // Leg 1 north up the middle: accelerate, cruise 25 kn.
+  wps.push_back({100.0, 0.0, 25.0});
+  wps.push_back({560.0, 0.0, 25.0});
+  // 180 deg turn round the north end (outside the lines), slowing to 15 kn.
+  wps.push_back({600.0, 0.0, 15.0});
+  wps.push_back({625.0, 25.0, 15.0});
+  wps.push_back({600.0, 45.0, 15.0});
+  wps.push_back({570.0, 30.0, 15.0});
+  // Leg 2 south: zig-zag across the lines every 60 m (through the gaps between buoys).
+  bool east = true;
+  for (double x = 555.0; x > 30.0; x -= 60.0) {
+    wps.push_back({x, east ? 20.0 : -20.0, 15.0});
+    east = !east;
+  }
+  // 180 deg turn round the south end.
+  wps.push_back({-30.0, -25.0, 15.0});
+  wps.push_back({-55.0, 0.0, 15.0});
+  wps.push_back({-30.0, 0.0, 15.0});
+  // Leg 3 north inside the lines: accelerate, cruise, brake to a stop at x ~ 450.
+  wps.push_back({150.0, 0.0, 28.0});
+  wps.push_back({330.0, 0.0, 20.0});
+  wps.push_back({450.0, 0.0, 0.0});
+
+  // Start south of the lines, at rest, heading north.
+  InitialState s0 = R.boat.config().initial;
+  s0.p_WB = Eigen::Vector3d(-60.0, 0.0, s0.p_WB.z());
+  s0.yaw_rad = 0.0;
+  s0.v_WB_B.setZero();
+  R.boat.reset(s0);
+  settle_float(R, 5.0);
+  std::size_t wi = 0;
+  double max_roll = 0, max_pitch = 0;
+  std::vector<int> passed(buoys.size(), 0);
+  int collisions = 0;
+  std::vector<double> prev_dx(buoys.size());
+  for (std::size_t k = 0; k < buoys.size(); ++k) prev_dx[k] = R.s().p_WB.x() - buoys[k].x();
+  const double start = R.t();
+  bool stopped = false;
+  while (R.t() - start < 400.0) {
+    const Waypoint& w = wps[wi];
+    const Eigen::Vector2d p = R.s().p_WB.head<2>();
+    const Eigen::Vector2d d(w.x - p.x(), w.y - p.y());
+    const double psi = std::atan2(d.y(), d.x());
+    const bool last = wi + 1 == wps.size();
+    Helm h;
+    if (last && d.norm() < 40.0) {
+      h = {speed_kn(R.s()) > 1.0 ? -1.0 : 0.0, R.pilot.rudder_for_heading(R.s(), psi)};
+    } else {
+      h = R.hold(w.v_kn, psi);
+    }
+    R.step(h);
+    // Waypoint reached: within 8 m, or passed along the leg.
+    if (!last) {
+      const Eigen::Vector2d q = R.s().p_WB.head<2>();
+      const Eigen::Vector2d prevw = wi ? Eigen::Vector2d(wps[wi - 1].x, wps[wi - 1].y)
+                                       : Eigen::Vector2d(-60.0, 0.0);
+      const Eigen::Vector2d leg = Eigen::Vector2d(w.x, w.y) - prevw;
+      const double along = (q - prevw).dot(leg) / std::max(leg.squaredNorm(), 1e-9);
+      if ((Eigen::Vector2d(w.x, w.y) - q).norm() < 8.0 || along > 1.0) ++wi;
+    } else if (d.norm() < 40.0 && speed_kn(R.s()) < 1.0) {
+      stopped = true;
+      break;
+    }
+    max_roll = std::max(max_roll, std::fabs(R.s().roll_rad()));
+    max_pitch = std::max(max_pitch, std::fabs(R.s().pitch_rad()));
+    // Buoys: passed when the boat crosses abreast of it within 25 m; collision within 1.5 m.
+    const Eigen::Vector2d q = R.s().p_WB.head<2>();
+    for (std::size_t k = 0; k < buoys.size(); ++k) {
+      const double dx = q.x() - buoys[k].x();
+      if ((dx >= 0) != (prev_dx[k] >= 0) && std::fabs(q.y() - buoys[k].y()) < 25.0) {
+        if (std::fabs(q.y() - buoys[k].y()) < 1.5) ++collisions; else passed[k] = 1;
+      }
+      prev_dx[k] = dx;
+    }
+  }
+  int np = 0;
+  for (int v : passed) np += v;
+  if (!stopped) {
+    R.res.completed = false;
+    R.res.note = "circuit not finished in 400 s";
+  }
+  add(R.res, "duration_s", R.t() - start);
+  add(R.res, "buoys_passed", np);
+  add(R.res, "max_roll_deg", rad_to_deg(max_roll));
+  add(R.res, "max_pitch_deg", rad_to_deg(max_pitch));
+  add(R.res, "collisions", collisions);
+}
+
+}  // namespace
+
+double Helmsman::rudder_for_heading(const BoatState& s, double psi_ref) const noexcept {
+  const double e = wrap(psi_ref - s.yaw_rad());
+  const double r = g_.kp_heading * e - g_.kd_heading * s.w_WB_B.z();
+  return std::clamp(r, -g_.max_rudder_rad, g_.max_rudder_rad);
+}
+
+double Helmsman::throttle_for_speed(const BoatState& s, double v_ref_kn, double dt, double lo,
+                                    double hi) noexcept {
+  const double e = v_ref_kn - surge_kn(s);
+  const double ilim = (hi - lo) / std::max(g_.ki_speed, 1e-9);
+  integral_ = std::clamp(integral_ + e * dt, -ilim, ilim);
+  double u = g_.kp_speed * e + g_.ki_speed * integral_;
+  if (u > hi || u < lo) integral_ -= e * dt;  // anti-windup: stop integrating when saturated
+  u = std::clamp(u, lo, hi);
+  return u;
+}
+
+double ManeuverResult::figure(const std::string& key) const {
+  for (const auto& [k, v] : figures)
+    if (k == key) return v;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+const std::vector<std::string>& maneuver_names() {
+  static const std::vector<std::string> n{"float",   "accel-0-25", "brake-25-0",  "cruise-20",
+                                          "turn-15", "top-speed",  "buoy-circuit"};
+  return n;
+}
+
+ManeuverResult run_maneuver(const std::string& name, BoatModel& boat,
+                            const ManeuverOptions& opt) {
+  const auto& names = maneuver_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string all;
+    for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown manoeuvre '" + name + "' (one of: " + all + ")");
+  }
+  ManeuverResult res;
+  res.name = name;
+  boat.reset();
+  Runner R(boat, opt, res);
+  if (name == "float") run_float(R);
+  else if (name == "accel-0-25") run_accel(R);
+  else if (name == "brake-25-0") run_brake(R);
+  else if (name == "cruise-20") run_cruise(R, 20.0, 40.0, 20.0);
+  else if (name == "turn-15") run_turn(R);
+  else if (name == "top-speed") run_top(R);
+  else run_circuit(R);
+  return res;
+}
+
+}  // namespace wavecue::physics
+
+#include <cstdlib>
+#include <fstream>
+
+namespace wavecue::physics {
+
+std::string source_dir() {
+  if (const char* e = std::getenv("WAVECUE_SOURCE_DIR"); e && *e) return e;
+  return WAVECUE_SOURCE_DIR;
+}
+
+void write_maneuver_csv(const ManeuverResult& r, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "time_s,x_m,y_m,heading_deg,speed_kn,rpm,roll_deg,pitch_deg,heave_m,throttle,rudder_deg\n";
+  char line[512];
+  for (const auto& s : r.samples) {
+    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.3f,%.4f,%.1f,%.4f,%.4f,%.5f,%.4f,%.3f\n",
+                  s.t_s, s.x_m, s.y_m, s.heading_deg, s.speed_kn, s.rpm, s.roll_deg, s.pitch_deg,
+                  s.heave_m, s.throttle, s.rudder_deg);
+    f << line;
+  }
+  if (!r.buoys.empty()) {
+    std::ofstream b(path.substr(0, path.size() - 4) + "_buoys.csv");
+    b << "x_m,y_m\n";
+    for (const auto& [x, y] : r.buoys) b << x << ',' << y << '\n';
+  }
+  if (!f) throw std::runtime_error("error writing " + path);
+}
+
+}  // namespace wavecue::physics

@@ -1,0 +1,70 @@
+// Boat-model step time against cube count (the paper's figure 2, measured): one core, 1 ms
+// steps of BoatModel::step() with the default Brio 620 config re-voxelised to N cubes, on a
+// flat sea and on a 16-component Gerstner sea (Hs 1 m). Counters: ns per cube, heap
+// allocations per step (must be 0). Targets: 549 cubes <= 20 us, 20,000 <= 500 us.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "alloc_counter.hpp"
+#include "wavecue/physics/boat.hpp"
+#include "wavecue/physics/maneuver.hpp"
+#include "wavecue/physics/sea.hpp"
+
+namespace {
+using namespace wavecue;
+using namespace wavecue::physics;
+
+BoatConfig config_with(std::int64_t cubes) {
+  const std::string path = source_dir() + "/config/boat/brio620.yaml";
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string y = ss.str();
+  const std::string key = "target_cubes: 549";
+  y.replace(y.find(key), key.size(), "target_cubes: " + std::to_string(cubes));
+  return load_boat_string(y, path);
+}
+
+void run(benchmark::State& st, const Sea& sea) {
+  BoatModel b(config_with(st.range(0)), sea);
+  for (int i = 0; i < 200; ++i) b.step({0.6, 0.1}, kNsPerMs);  // warm up, under way
+  wavecue::test::AllocationCounter alloc;
+  std::int64_t n = 0;
+  for (auto _ : st) {
+    auto r = b.step({0.6, 0.1}, kNsPerMs);
+    benchmark::DoNotOptimize(r);
+    ++n;
+  }
+  const auto cubes = static_cast<double>(b.config().hull.size());
+  st.counters["cubes"] = cubes;
+  st.counters["allocs_per_step"] =
+      static_cast<double>(alloc.allocations()) / static_cast<double>(std::max<std::int64_t>(n, 1));
+  st.counters["ns_per_cube"] = benchmark::Counter(
+      cubes * static_cast<double>(n), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_StepFlat(benchmark::State& st) {
+  static FlatSea sea;
+  run(st, sea);
+}
+void BM_StepGerstner16(benchmark::State& st) {
+  static const GerstnerSea sea = [] {
+    SeaState s;
+    s.hs_m = 1.0;
+    s.components = 16;
+    return GerstnerSea::from_state(s);
+  }();
+  run(st, sea);
+}
+
+#define CUBES ->Arg(100)->Arg(300)->Arg(549)->Arg(1000)->Arg(4000)->Arg(20000)->Arg(100000)
+BENCHMARK(BM_StepFlat) CUBES ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepGerstner16) CUBES ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

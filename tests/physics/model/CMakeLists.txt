@@ -1,0 +1,13 @@
+if(NOT TARGET wavecue_physics)
+  return()
+endif()
+wavecue_test(physics_model_test SOURCES boat_model_test.cpp
+  DEPS wavecue::physics wavecue_alloc_counter)
+target_include_directories(physics_model_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# Simbody 3.7's headers do not compile as C++20: the wrapper is its own C++17 library.
+add_library(physics_simbody_free_body STATIC simbody_free_body.cpp)
+set_target_properties(physics_simbody_free_body PROPERTIES CXX_STANDARD 17)
+target_link_libraries(physics_simbody_free_body PUBLIC SimTKsimbody SimTKmath SimTKcommon)
+wavecue_test(physics_simbody_test SOURCES simbody_reference_test.cpp
+  DEPS wavecue::physics physics_simbody_free_body)
+wavecue_test(physics_maneuver_test SOURCES maneuver_test.cpp DEPS wavecue::physics)

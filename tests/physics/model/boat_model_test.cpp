@@ -1,0 +1,443 @@
+// Tests of the boat model (forces.hpp, engine.hpp, boat.hpp). Each asserts something that a
+// wrong model fails.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include "alloc_counter.hpp"
+#include "test_support.hpp"
+#include "wavecue/config/node.hpp"
+#include "wavecue/physics/cube_clip.hpp"
+#include "wavecue/physics/waterline.hpp"
+
+namespace wavecue::physics {
+namespace {
+using testing::box_boat;
+using testing::brio;
+using testing::run;
+
+TEST(Waterline, CubeWetMatchesExactClipperOnRandomPlanes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double a = 0.3;
+  for (int k = 0; k < 2000; ++k) {
+    Eigen::Vector3d n(u(rng), u(rng), u(rng));
+    if (n.norm() < 0.1) continue;
+    n.normalize();
+    const double h = 0.3 * u(rng);
+    const CubeWet w = cube_wet(a, n, h);
+    const CubeClip c = clip_cube_exact(a, n, h);
+    ASSERT_NEAR(w.volume, c.volume_m3, 1e-12) << k;
+    const Eigen::Vector3d m = c.centroid_B_m * c.volume_m3;
+    ASSERT_NEAR((w.moment - m).norm(), 0.0, 1e-12) << k;
+    for (int f = 0; f < 6; ++f) ASSERT_NEAR(w.area[f], c.wetted_area_m2[f], 1e-12) << k;
+  }
+}
+
+TEST(Waterline, TableIsExactAtSamplesAndCloseBetween) {
+  const double a = 0.2;
+  const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.3, 0.93).normalized();
+  WaterlineTable t;
+  t.build(a, n, 16);
+  double worst = 0.0;
+  for (int i = -100; i <= 100; ++i) {
+    const double h = t.h_max() * 1.1 * i / 100.0;
+    double v[WaterlineTable::kCols];
+    t.lookup(h, v);
+    worst = std::max(worst, std::fabs(v[0] - cube_wet(a, n, h).volume) / (a * a * a));
+  }
+  EXPECT_LT(worst, 5e-3);  // linear interpolation of a piecewise cubic, 16 intervals: 3.5e-3
+  double v[WaterlineTable::kCols];
+  t.lookup(0.0, v);
+  EXPECT_NEAR(v[0], 0.5 * a * a * a, 1e-12);  // the symmetric sample is exact
+}
+
+TEST(Archimedes, BoxFloatsAtAnalyticDraft) {
+  // 2.0 x 1.0 x 0.5 m box of 400 kg/m^3: draft = 0.5 * 400 / 1025 = 0.19512 m.
+  BoatConfig c = box_boat(20, 10, 5, 0.1, 400.0);
+  const double draft = 0.5 * 400.0 / c.forces.water_density_kg_m3;
+  FlatSea sea;
+  BoatModel b(std::move(c), sea);
+  ASSERT_TRUE(run(b, {}, 30000));
+  double z = 0.0, v = 0.0;
+  for (int i = 0; i < 5000; ++i) {  // mean over 5 s (any residual oscillation averages out)
+    ASSERT_TRUE(b.step({}, kNsPerMs).ok());
+    z += b.state().p_WB.z() / 5000.0;
+    v += b.state().forces.submerged_volume_m3 / 5000.0;
+  }
+  EXPECT_NEAR(z, draft, 0.01 * draft);
+  EXPECT_NEAR(v * 1025.0, b.mass_kg(), 0.01 * b.mass_kg());
+}
+
+TEST(Stability, HeeledTwentyDegreesRightsItself) {
+  FlatSea sea;
+  BoatModel b(brio(), sea);
+  ASSERT_TRUE(run(b, {}, 10000));  // settle
+  InitialState s;
+  s.p_WB = b.state().p_WB;
+  s.roll_rad = deg_to_rad(20.0);
+  b.reset(s);
+  // Restoring moment has the right sign at once (roll > 0 = starboard down -> M_x < 0).
+  EXPECT_LT(b.state().forces.buoyancy.M_B.x(), 0.0);
+  ASSERT_TRUE(run(b, {}, 20000));
+  EXPECT_LT(std::fabs(rad_to_deg(b.state().roll_rad())), 1.0);
+}
+
+// Period from upward zero crossings of x(t) - mean.
+double period(const std::vector<double>& x, double dt) {
+  double mean = 0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+  std::vector<double> cross;
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (x[i - 1] < mean && x[i] >= mean) cross.push_back(static_cast<double>(i) * dt);
+  if (cross.size() < 3) return std::numeric_limits<double>::quiet_NaN();
+  return (cross.back() - cross.front()) / static_cast<double>(cross.size() - 1);
+}
+
+TEST(Stability, NaturalHeaveAndRollPeriodsPlausible) {
+  BoatConfig c = brio();
+  testing::no_drag(c);
+  FlatSea sea;
+  BoatModel b(std::move(c), sea);
+  // Equilibrium first (with drag), then displace.
+  {
+    BoatConfig cd = brio();
+    FlatSea s2;
+    BoatModel eq(std::move(cd), s2);
+    ASSERT_TRUE(run(eq, {}, 15000));
+    InitialState s;
+    s.p_WB = eq.state().p_WB + Eigen::Vector3d(0, 0, 0.05);
+    s.pitch_rad = eq.state().pitch_rad();
+    b.reset(s);
+  }
+  std::vector<double> z;
+  for (int i = 0; i < 10000; ++i) {
+    ASSERT_TRUE(b.step({}, kNsPerMs).ok());
+    z.push_back(b.state().p_WB.z());
+  }
+  const double Th = period(z, 1e-3);
+  InitialState s;
+  s.p_WB = b.state().p_WB;
+  s.roll_rad = deg_to_rad(5.0);
+  b.reset(s);
+  std::vector<double> r;
+  for (int i = 0; i < 15000; ++i) {
+    ASSERT_TRUE(b.step({}, kNsPerMs).ok());
+    r.push_back(b.state().roll_rad());
+  }
+  const double Tr = period(r, 1e-3);
+  std::printf("natural periods: heave %.2f s, roll %.2f s\n", Th, Tr);
+  // A 6 m RIB: heave ~1-2 s, roll ~1.5-4 s (no added mass in the model: shorter end).
+  EXPECT_GT(Th, 0.5);
+  EXPECT_LT(Th, 3.0);
+  EXPECT_GT(Tr, 0.8);
+  EXPECT_LT(Tr, 6.0);
+}
+
+TEST(Symmetry, LeftRudderMirrorsRight) {
+  FlatSea sea;
+  BoatModel l(brio(), sea), r(brio(), sea);
+  ASSERT_TRUE(run(l, {0.6, 0.0}, 5000));
+  ASSERT_TRUE(run(r, {0.6, 0.0}, 5000));
+  ASSERT_TRUE(run(l, {0.6, -0.5}, 8000));
+  ASSERT_TRUE(run(r, {0.6, +0.5}, 8000));
+  const BoatState& a = l.state();
+  const BoatState& b = r.state();
+  EXPECT_GT(std::fabs(b.p_WB.y()), 5.0);  // it did turn
+  EXPECT_GT(b.yaw_rad(), 0.3);            // positive rudder turns to starboard
+  EXPECT_NEAR(a.p_WB.x(), b.p_WB.x(), 1e-6);
+  EXPECT_NEAR(a.p_WB.y(), -b.p_WB.y(), 1e-6);
+  EXPECT_NEAR(a.p_WB.z(), b.p_WB.z(), 1e-6);
+  EXPECT_NEAR(a.yaw_rad(), -b.yaw_rad(), 1e-8);
+  EXPECT_NEAR(a.roll_rad(), -b.roll_rad(), 1e-8);
+  EXPECT_NEAR(a.pitch_rad(), b.pitch_rad(), 1e-8);
+}
+
+TEST(Rest, NoDriftOnFlatSeaWithoutWind) {
+  FlatSea sea;
+  BoatModel b(brio(), sea);
+  ASSERT_TRUE(run(b, {}, 40000));  // settle from the drop
+  const Eigen::Vector3d p0 = b.state().p_WB;
+  const double y0 = b.state().yaw_rad();
+  ASSERT_TRUE(run(b, {}, 20000));
+  EXPECT_LT((b.state().p_WB - p0).head<2>().norm(), 1e-3);
+  EXPECT_LT(std::fabs(b.state().p_WB.z() - p0.z()), 1e-4);
+  EXPECT_LT(std::fabs(b.state().yaw_rad() - y0), 1e-6);
+  EXPECT_LT(b.state().v_WB_W.norm(), 1e-4);
+}
+
+// Mechanical energy with the hydrostatic potential U = rho g sum_i int_{wet part} z dV (NED),
+// whose gradient is the buoyancy: exact for a flat sea.
+double energy(const BoatModel& b) {
+  const RigidState& x = b.rigid_state();
+  const HullCubes& h = b.config().hull;
+  const double rho = b.config().forces.water_density_kg_m3, g = b.config().forces.gravity_m_s2;
+  const Eigen::Matrix3d R = x.q_WB.toRotationMatrix();
+  const Eigen::Vector3d n_B = R.transpose().col(2);
+  double U = -b.mass_kg() * g * x.p_WC.z();
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const Eigen::Vector3d c_W = x.p_WC + R * (h.p_B(i) - b.p_BCm());
+    const CubeWet w = cube_wet(h.edge_m(), n_B, c_W.z());
+    U += rho * g * (c_W.z() * w.volume + (R * w.moment).z());
+  }
+  const double K = 0.5 * b.mass_kg() * x.v_WC_W.squaredNorm() +
+                   0.5 * x.w_WB_B.dot(b.inertia_Cm_B() * x.w_WB_B);
+  return K + U;
+}
+
+TEST(Energy, BoundedWithoutDriveAndDrag) {
+  BoatConfig c = box_boat(20, 10, 5, 0.1, 400.0);
+  testing::no_drag(c);
+  c.forces.table_intervals = 64;
+  FlatSea sea;
+  BoatModel b(std::move(c), sea);
+  InitialState s;
+  s.p_WB = Eigen::Vector3d(0, 0, 0.12);   // 7.5 cm above equilibrium draft
+  s.roll_rad = deg_to_rad(8.0);
+  s.pitch_rad = deg_to_rad(3.0);
+  b.reset(s);
+  // Equilibrium energy as the reference level: amplitude of the oscillation energy.
+  BoatConfig ce = box_boat(20, 10, 5, 0.1, 400.0);
+  testing::no_drag(ce);
+  InitialState se;
+  se.p_WB = Eigen::Vector3d(0, 0, 0.5 * 400.0 / 1025.0);
+  BoatModel eq(std::move(ce), sea);
+  eq.reset(se);
+  const double E_eq = energy(eq);
+  const double E0 = energy(b);
+  const double osc = E0 - E_eq;
+  ASSERT_GT(osc, 10.0);
+  double worst = 0.0;
+  for (int i = 0; i < 30000; ++i) {
+    ASSERT_TRUE(b.step({}, kNsPerMs).ok());
+    if (i % 100 == 0) worst = std::max(worst, std::fabs(energy(b) - E0));
+  }
+  std::printf("energy: oscillation %.1f J, worst deviation %.3f J\n", osc, worst);
+  EXPECT_LT(worst, 0.03 * osc);
+}
+
+TEST(Convergence, Cubes549Versus4000) {
+  auto run_cfg = [](std::size_t target) {
+    std::string yaml;
+    {
+      std::ifstream f(testing::brio_path());
+      std::stringstream ss;
+      ss << f.rdbuf();
+      yaml = ss.str();
+    }
+    const auto pos = yaml.find("target_cubes: 549");
+    EXPECT_NE(pos, std::string::npos);
+    yaml.replace(pos, 17, "target_cubes: " + std::to_string(target));
+    BoatConfig c = load_boat_string(yaml, testing::brio_path());
+    FlatSea sea;
+    BoatModel b(std::move(c), sea);
+    run(b, {}, 30000);
+    const double draft = b.state().p_WB.z();
+    const double trim = b.state().pitch_rad();
+    run(b, {0.5, 0.0}, 20000);
+    return std::array<double, 4>{draft, trim, b.state().speed_m_s(),
+                                 static_cast<double>(b.config().hull.size())};
+  };
+  const auto a = run_cfg(549), b = run_cfg(4000);
+  std::printf("549 -> %g cubes: draft %.3f m, trim %.2f deg, speed %.2f kn; "
+              "4000 -> %g cubes: draft %.3f, trim %.2f, speed %.2f\n",
+              a[3], a[0], rad_to_deg(a[1]), a[2] / kKnot_m_s, b[3], b[0], rad_to_deg(b[1]),
+              b[2] / kKnot_m_s);
+  EXPECT_NEAR(a[0], b[0], 0.1 * b[0]);                   // draft within 10 %
+  EXPECT_NEAR(rad_to_deg(a[1]), rad_to_deg(b[1]), 1.5);   // trim within 1.5 deg
+  EXPECT_NEAR(a[2], b[2], 0.10 * b[2]);                   // speed at half throttle within 10 %
+}
+
+// Two cubes in a row along x, fully submerged and moving ahead: only the front face of the
+// front cube meets the water (the faces between them were removed at load).
+TEST(Faces, InteriorFaceGetsNoDrag) {
+  BoatConfig c = brio();
+  const double a = 0.2;
+  c.hull = HullCubes::from_lattice(a, {{0, 0, 0}, {1, 0, 0}}, {0, 0}, {{"x", 1000.0, false}}, {},
+                                   Eigen::Vector3d(0, 0, 0));
+  FlatSea sea;
+  BoatModel b(std::move(c), sea);
+  RigidState x;
+  x.p_WC = Eigen::Vector3d(0, 0, 5.0);  // deep
+  x.v_WC_W = Eigen::Vector3d(3.0, 0, 0);
+  ForceResult f;
+  b.evaluate(x, {}, 0, f);
+  const double v0 = b.config().forces.water_linear_speed_m_s;
+  const double q = 3.0 * (3.0 + v0);  // u (|u| + v0)
+  const double one_face = 0.5 * 1025.0 * b.config().forces.water_drag[0] * a * a * q;
+  EXPECT_NEAR(f.breakdown.water.F_B.x(), -one_face, 1e-9 * one_face);
+  EXPECT_NEAR(f.breakdown.water.F_B.y(), 0.0, 1e-12);
+  // Sideways, both cubes' +y faces are exposed: twice a face.
+  x.v_WC_W = Eigen::Vector3d(0, 3.0, 0);
+  b.evaluate(x, {}, 0, f);
+  const double side = 0.5 * 1025.0 * b.config().forces.water_drag[1] * a * a * q;
+  EXPECT_NEAR(f.breakdown.water.F_B.y(), -2.0 * side, 1e-9 * side);
+}
+
+TEST(Faces, FaceBehindAnotherShipGetsNoWind) {
+  BoatConfig c = box_boat(10, 5, 5, 0.2, 400.0);
+  c.wind_W_m_s = Eigen::Vector3d(-10.0, 0.0, 0.0);  // air moving south: hits the north faces
+  FlatSea sea;
+  BoatModel b(std::move(c), sea);
+  RigidState x = b.rigid_state();
+  x.p_WC.z() = -5.0;  // all in the air, at rest
+  x.v_WC_W.setZero();
+  ForceResult open, shadow;
+  b.evaluate(x, {}, 0, open);
+  EXPECT_LT(open.breakdown.air.F_B.x(), -10.0);  // pushed south
+  Obstacle ship;
+  ship.p_WO = x.p_WC + Eigen::Vector3d(12.0, 0.0, 0.0);  // another vessel to the north
+  ship.half_extent_m = Eigen::Vector3d(3.0, 4.0, 3.0);
+  b.set_obstacles(&ship, 1);
+  b.evaluate(x, {}, 0, shadow);
+  EXPECT_GT(shadow.breakdown.shadowed_faces, 0);
+  EXPECT_NEAR(shadow.breakdown.air.F_B.x(), 0.0, 1e-9);  // wind zeroed on the north faces
+  // Drag stays: moving north into the shadow the faces still feel their own speed.
+  x.v_WC_W = Eigen::Vector3d(5.0, 0, 0);
+  b.evaluate(x, {}, 0, shadow);
+  EXPECT_LT(shadow.breakdown.air.F_B.x(), -1.0);
+  // An obstacle off to the side shadows nothing on the north faces.
+  ship.p_WO = x.p_WC + Eigen::Vector3d(0.0, 30.0, 0.0);
+  b.set_obstacles(&ship, 1);
+  x.v_WC_W.setZero();
+  b.evaluate(x, {}, 0, shadow);
+  EXPECT_NEAR(shadow.breakdown.air.F_B.x(), open.breakdown.air.F_B.x(), 1e-9);
+}
+
+// KNOWN LIMIT (docs/physics.md): with the calibrated friction, throttles of ~0.4-0.6 have two
+// equilibria (idle ~740 rpm and ~2,900 rpm at 0.5): T x full torque barely exceeds friction at
+// idle. 0.3, 0.7 and 1.0 have one.
+TEST(Engine, SettlesAtSameRpmForSameThrottleFromAnyStart) {
+  const BoatConfig c = brio();
+  for (double T : {0.3, 0.7, 1.0}) {
+    std::vector<double> ends;
+    for (double rpm0 : {0.0, 800.0, 3000.0, 6000.0, 8000.0}) {
+      double w = rpm_to_rad_s(rpm0);
+      for (int i = 0; i < 120000; ++i) w = std::max(0.0, w + 1e-3 * engine_accel(c.engine, w, T));
+      ends.push_back(rad_s_to_rpm(w));
+    }
+    for (double e : ends) EXPECT_NEAR(e, ends[0], 1.0) << "throttle " << T << " from " << ends[0];
+    EXPECT_NEAR(ends[0], rad_s_to_rpm(engine_equilibrium_rad_s(c.engine, T)), 1.0);
+  }
+  const double full = rad_s_to_rpm(engine_equilibrium_rad_s(c.engine, 1.0));
+  EXPECT_GE(full, 5600.0);
+  EXPECT_LE(full, 6200.0);
+  // Reverse turns the engine the same way, the thrust the other way.
+  const double w = rpm_to_rad_s(3000.0);
+  EXPECT_GT(propeller_force_B(c.engine, w, 1.0, 0.0).x(), 0.0);
+  EXPECT_LT(propeller_force_B(c.engine, w, -1.0, 0.0).x(), 0.0);
+  EXPECT_EQ(propeller_force_B(c.engine, w, 0.0, 0.0).norm(), 0.0);  // neutral
+}
+
+TEST(RealTime, ZeroAllocationsPerStepOnAWavySea) {
+  SeaState st;
+  st.hs_m = 1.0;
+  st.components = 16;
+  const GerstnerSea sea = GerstnerSea::from_state(st);
+  BoatModel b(brio(), sea);
+  Obstacle o;
+  o.p_WO = Eigen::Vector3d(30, 0, 0);
+  b.set_obstacles(&o, 1);
+  b.set_wind(Eigen::Vector3d(-5, 2, 0));
+  ASSERT_TRUE(run(b, {0.5, 0.1}, 10));
+  wavecue::test::AllocationCounter count;
+  for (int i = 0; i < 2000; ++i) b.step({0.8, 0.2}, kNsPerMs);
+  EXPECT_EQ(count.allocations(), 0u);
+}
+
+TEST(BadInput, NanHelmRefusedStateKept) {
+  FlatSea sea;
+  BoatModel b(brio(), sea);
+  ASSERT_TRUE(run(b, {0.5, 0.0}, 100));
+  const BoatState before = b.state();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(b.step({nan, 0.0}, kNsPerMs).status, StepStatus::kBadInput);
+  EXPECT_EQ(b.step({0.5, nan}, kNsPerMs).status, StepStatus::kBadInput);
+  EXPECT_EQ(b.step({0.5, 0.0}, 0).status, StepStatus::kBadInput);
+  EXPECT_EQ(b.step({0.5, 0.0}, kNsPerS).status, StepStatus::kBadInput);
+  EXPECT_EQ(b.state().t, before.t);
+  EXPECT_EQ(b.state().p_WB, before.p_WB);
+  EXPECT_EQ(b.refused_steps(), 4u);
+  b.set_wind(Eigen::Vector3d(nan, 0, 0));  // ignored
+  EXPECT_TRUE(b.step({0.5, 0.0}, kNsPerMs).ok());
+  EXPECT_TRUE(b.state().p_WB.allFinite());
+}
+
+// A sea that goes bad: NaN height after t_bad.
+class BadSea final : public Sea {
+ public:
+  void evaluate(const SeaPoints& p, time_ns t, const SeaSamples& o) const noexcept override {
+    for (std::size_t i = 0; i < p.n; ++i) {
+      o.eta_m[i] = t > kNsPerS ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+      if (o.vx_W_m_s) o.vx_W_m_s[i] = o.vy_W_m_s[i] = o.vz_W_m_s[i] = 0.0;
+    }
+  }
+  std::string_view kind() const noexcept override { return "bad"; }
+};
+
+TEST(BadInput, NanFromTheSeaCaughtInTheStepThatMakesIt) {
+  BadSea sea;
+  BoatModel b(brio(), sea);
+  ASSERT_TRUE(run(b, {}, 1000));
+  const BoatState before = b.state();
+  const StepResult r = b.step({}, kNsPerMs);
+  EXPECT_EQ(r.status, StepStatus::kNonFinite);
+  EXPECT_EQ(b.state().t, before.t);
+  for (double v : b.state().cue.f_H_H) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(BadInput, BlowUpCaught) {
+  BoatConfig c = brio();
+  c.max_speed_m_s = 1.0;  // anything faster is a blow-up
+  FlatSea sea;
+  BoatModel b(std::move(c), sea);
+  InitialState s;
+  s.v_WB_B = Eigen::Vector3d(2.0, 0, 0);
+  b.reset(s);
+  EXPECT_EQ(b.step({}, kNsPerMs).status, StepStatus::kBlowUp);
+}
+
+std::string brio_text() {
+  std::ifstream f(testing::brio_path());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  if (p != std::string::npos) s.replace(p, from.size(), to);
+  return s;
+}
+void expect_refused(const std::string& yaml, const std::string& key) {
+  try {
+    load_boat_string(yaml, "bad.yaml");
+    ADD_FAILURE() << "accepted; expected refusal of " << key;
+  } catch (const config::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find(key), std::string::npos) << m;
+  }
+}
+
+TEST(BadConfig, RefusedAtLoadWithFileAndKey) {
+  const std::string t = brio_text();
+  EXPECT_NO_THROW(load_boat_string(t, "ok.yaml"));
+  expect_refused(replaced(t, "target_cubes: 549", "target_cubes: 0"), "target_cubes");
+  expect_refused(replaced(t, "density_kg_m3: 500", "density_kg_m3: -500"), "density_kg_m3");
+  expect_refused(replaced(t, "[5000, 500]", "[5000, .nan]"), "full_throttle_torque_rpm_N_m");
+  expect_refused(replaced(t, "[5000, 500]", "[1000, 500]"), "full_throttle_torque_rpm_N_m");
+  expect_refused(replaced(t, "[2000, 0.9]", "[300, 0.9]"), "efficiency_rpm");
+  expect_refused(replaced(t, "planing_lift: 2.0", "planing_lift: 2.0\n  planing_lfit: 1"),
+                 "planing_lfit");
+  expect_refused(replaced(t, "water_density_kg_m3: 1025", "water_density_kg_m3: -1"),
+                 "water_density_kg_m3");
+}
+
+}  // namespace
+}  // namespace wavecue::physics

@@ -1,0 +1,63 @@
+// Calibration of the default boat (config/boat/brio620.yaml) through the manoeuvres of
+// maneuver.hpp: the bands of issue 3 (a 6.2 m RIB with a 140 hp outboard).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_support.hpp"
+
+namespace wavecue::physics {
+namespace {
+
+ManeuverResult run_named(const std::string& name) {
+  FlatSea sea;
+  BoatModel b(testing::brio(), sea);
+  ManeuverResult r = run_maneuver(name, b);
+  for (const auto& [k, v] : r.figures) std::printf("%s %s = %.3f\n", name.c_str(), k.c_str(), v);
+  return r;
+}
+
+TEST(Calibration, FloatsLevelAtPlausibleDraft) {
+  const auto r = run_named("float");
+  EXPECT_GT(r.figure("draft_m"), 0.15);
+  EXPECT_LT(r.figure("draft_m"), 0.5);
+  EXPECT_LT(std::fabs(r.figure("trim_deg")), 3.0);
+  EXPECT_LT(std::fabs(r.figure("heel_deg")), 0.1);
+}
+
+TEST(Calibration, TopSpeedAndRpmInBand) {
+  const auto r = run_named("top-speed");
+  EXPECT_GE(r.figure("top_speed_kn"), 35.0);
+  EXPECT_LE(r.figure("top_speed_kn"), 42.0);
+  EXPECT_GE(r.figure("rpm"), 5600.0);
+  EXPECT_LE(r.figure("rpm"), 6200.0);
+  EXPECT_GT(r.figure("trim_deg"), 0.0);  // bow up when planing
+}
+
+TEST(Calibration, ZeroTo25KnotsIn4To8Seconds) {
+  const auto r = run_named("accel-0-25");
+  ASSERT_TRUE(r.completed) << r.note;
+  EXPECT_GE(r.figure("time_to_25kn_s"), 4.0);
+  EXPECT_LE(r.figure("time_to_25kn_s"), 8.0);
+}
+
+TEST(Maneuvers, BrakeStopsAndTurnCloses) {
+  const auto b = run_named("brake-25-0");
+  ASSERT_TRUE(b.completed) << b.note;
+  EXPECT_GT(b.figure("stop_distance_m"), 5.0);
+  EXPECT_LT(b.figure("stop_time_s"), 20.0);
+  const auto t = run_named("turn-15");
+  ASSERT_TRUE(t.completed) << t.note;
+  EXPECT_GT(t.figure("turn_diameter_m"), 8.0);
+  EXPECT_LT(t.figure("turn_diameter_m"), 80.0);
+  EXPECT_GT(t.figure("roll_deg"), 0.0);  // a RIB banks into a starboard turn (starboard down)
+}
+
+TEST(Maneuvers, UnknownNameRefused) {
+  FlatSea sea;
+  BoatModel b(testing::brio(), sea);
+  EXPECT_THROW(run_maneuver("loop-the-loop", b), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wavecue::physics

@@ -1,0 +1,49 @@
+#pragma once
+// Helpers for the boat-model tests: the shipped config, boxes of cubes, quick runs.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "wavecue/physics/boat.hpp"
+#include "wavecue/physics/hull.hpp"
+#include "wavecue/physics/maneuver.hpp"
+#include "wavecue/physics/sea.hpp"
+
+namespace wavecue::physics::testing {
+
+inline std::string brio_path() { return source_dir() + "/config/boat/brio620.yaml"; }
+
+inline BoatConfig brio() { return load_boat_file(brio_path()); }
+
+/// A solid box nx*ny*nz cubes of edge a, one density, B origin at the bottom centre of the
+/// aft face (like a hull); helix cube at the aft bottom centre.
+inline BoatConfig box_boat(int nx, int ny, int nz, double a, double density_kg_m3) {
+  BoatConfig c = brio();  // engine, forces, limits from the shipped file
+  std::vector<std::array<std::int32_t, 3>> ijk;
+  std::vector<std::uint8_t> reg;
+  for (int i = 0; i < nx; ++i)
+    for (int j = -ny / 2; j < ny - ny / 2; ++j)
+      for (int k = -nz; k < 0; ++k) {
+        ijk.push_back({i, j, k});
+        reg.push_back(0);
+      }
+  c.hull = HullCubes::from_lattice(a, ijk, reg, {{"box", density_kg_m3, true}}, {},
+                                   Eigen::Vector3d(0.0, 0.0, -0.5 * a));
+  c.initial = InitialState{};
+  return c;
+}
+
+/// Runs n steps with a fixed helm; returns false if any step was refused.
+inline bool run(BoatModel& b, const Helm& h, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!b.step(h, kNsPerMs).ok()) return false;
+  return true;
+}
+
+inline void no_drag(BoatConfig& c) {
+  c.forces.air_drag = {0, 0, 0};
+  c.forces.water_drag = {0, 0, 0};
+  c.forces.planing_lift = 0.0;
+}
+
+}  // namespace wavecue::physics::testing
