@@ -77,7 +77,7 @@ function(wavecue_hil_test name)
   math(EXPR bench_timeout "${ARG_TIMEOUT} - 30")
   set_tests_properties(${name} PROPERTIES LABELS hil TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "WAVECUE_BENCH_TIMEOUT=${bench_timeout}"
-    RESOURCE_LOCK vcan_bench WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    RESOURCE_LOCK vcan_bench RUN_SERIAL TRUE WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
 add_subdirectory(tests/support)

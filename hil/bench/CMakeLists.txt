@@ -9,4 +9,4 @@ target_link_libraries(wavecue_bench_syscalls PRIVATE wavecue_can wavecue_warning
 add_test(NAME hil_bench_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selftest.sh)
 set_tests_properties(hil_bench_selftest PROPERTIES ENVIRONMENT WAVECUE_BENCH_TIMEOUT=500)
 set_tests_properties(hil_bench_selftest PROPERTIES LABELS hil TIMEOUT 600
-  RESOURCE_LOCK vcan_bench WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  RESOURCE_LOCK vcan_bench RUN_SERIAL TRUE WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
