@@ -178,10 +178,20 @@ void MotionLoop::cycle(const CycleInfo& c, time_ns wall_now, time_ns exec_prev_n
     in.have_feedback = all;
     in.leg_actual_m = pos;
   }
-  if (io_.auto_engage && !engaged_once_ && io_.safety->state() == safety::SafetyState::kSettled &&
-      (!io_.master || io_.master->all_enabled())) {
+  // Auto-engage (main job, tests): from OFF with feedback, park first (the safety layer parks
+  // from wherever FK of the actual legs puts the platform), then engage once SETTLED. Retried
+  // at most every 500 cycles while refused.
+  if (io_.auto_engage && !engaged_once_ && c.index >= next_auto_try_) {
+    const auto st = io_.safety->state();
     const char* why = nullptr;
-    engaged_once_ = io_.safety->command(safety::OperatorCommand::kEngage, ctl_now, &why);
+    const bool bus_up = !io_.master || io_.master->phase() == canopen::Phase::kCyclic;
+    if (st == safety::SafetyState::kOff && in.have_feedback && bus_up) {
+      if (!io_.safety->command(safety::OperatorCommand::kPark, ctl_now, &why)) next_auto_try_ = c.index + 500;
+      else next_auto_try_ = c.index + 1;
+    } else if (st == safety::SafetyState::kSettled && bus_up) {
+      engaged_once_ = io_.safety->command(safety::OperatorCommand::kEngage, ctl_now, &why);
+      if (!engaged_once_) next_auto_try_ = c.index + 500;
+    }
   }
   const safety::SafetyOutput& out = io_.safety->step(in);
   // 5. CANopen master: setpoints out.

@@ -75,10 +75,18 @@ struct Chain {
     washout = std::make_unique<cueing::ClassicalWashout>(cueing::load_cueing_file(cfg.cueing_file));
     const auto plat = kinematics::load_platform_config(cfg.platform_file);
     kin = std::make_unique<kinematics::Stewart>(plat);
-    safety = std::make_unique<safety::SafetyLayer>(safety::load_safety_file(cfg.safety_file, plat), *kin);
+    const auto scfg = safety::load_safety_file(cfg.safety_file, plat);
+    safety = std::make_unique<safety::SafetyLayer>(scfg, *kin);
     layout = canopen::load_layout(cfg.can_layout_file);
     master = std::make_unique<canopen::Master>(layout);
-    port = std::make_unique<LegsPort>(layout, drives::load_legs_config("config/can/legs.yaml"), t0);
+    // The legs power on where a parked platform is: the settled pose (config/can/legs.yaml's
+    // uneven initial strokes put this platform outside the safety box, which the safety layer
+    // rightly refuses to park from).
+    auto lc = drives::load_legs_config("config/can/legs.yaml");
+    const auto settled = kin->inverse(scfg.settled);
+    for (int i = 0; i < kLegCount; ++i)
+      lc.initial_stroke_m[static_cast<std::size_t>(i)] = settled[static_cast<std::size_t>(i)] - layout.home_offset_m;
+    port = std::make_unique<LegsPort>(layout, lc, t0);
     scenario = ScenarioHelm::load_file(cfg.helm.scenario);
     helm_src = helm_source;
     if (helm_source == HelmSource::kFixed)

@@ -26,8 +26,11 @@ bool run_until_engaged(Chain& c, int max_cycles) {
 
 TEST(Controller, BringsUpDrivesAndEngages) {
   auto c = std::make_unique<Chain>();
-  ASSERT_TRUE(run_until_engaged(*c, 20000))
-      << "state " << safety::to_string(state_of(*c)) << ", master phase "
+  const bool ok = run_until_engaged(*c, 20000);
+  const char* why = "";
+  if (!ok) c->safety->command(safety::OperatorCommand::kPark, 0, &why);
+  ASSERT_TRUE(ok)
+      << "park refused: " << (why ? why : "") << "; state " << safety::to_string(state_of(*c)) << ", master phase "
       << canopen::to_string(c->master->phase()) << ", faults " << c->safety->output().latched_faults;
   EXPECT_TRUE(c->master->all_enabled());
   EXPECT_EQ(c->safety->output().latched_faults, 0u);

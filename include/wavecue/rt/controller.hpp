@@ -200,6 +200,7 @@ class MotionLoop {
   std::uint64_t last_helm_seq_ = 0;
   std::uint64_t helm_seq_out_ = 0;
   bool engaged_once_ = false;
+  std::uint64_t next_auto_try_ = 0;
 };
 
 }  // namespace wavecue::rt
