@@ -13,7 +13,7 @@ endif()
 
 option(WAVECUE_WERROR "Treat warnings as errors (CI builds)" OFF)
 option(WAVECUE_BENCHMARKS "Build Google Benchmark targets" ON)
-option(WAVECUE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(WAVECUE_FUZZ "Build the libFuzzer target and its short ctest run (needs clang)" ON)
 
 # Warnings for our own targets only (Simbody/Eigen headers are SYSTEM).
 add_library(wavecue_warnings INTERFACE)

@@ -1,6 +1,9 @@
 # libFuzzer target for the safety layer, built with clang++ (-fsanitize=fuzzer,address,undefined)
 # by a custom command on the sources it needs, so the rest of the build keeps its compiler.
 # Built and registered with ctest (label `fuzz`, 20 s) only when clang++ is found.
+if(NOT WAVECUE_FUZZ)
+  return()
+endif()
 find_program(WAVECUE_CLANGXX NAMES clang++ clang++-14 clang++-15 clang++-16)
 if(NOT WAVECUE_CLANGXX)
   message(STATUS "safety_fuzz: clang++ not found, fuzz target skipped")
