@@ -35,7 +35,7 @@ wall_s=\$(( $SIM_S * period / 1000 ))
 echo "run-main: cycle period \$period us (\$( [ \$period = 1000 ] && echo native 1 kHz || echo 'stretched: user-mode-linux' )), $SIM_S s of sim = \$wall_s s wall" | tee "$OUT/mode.txt"
 candump -L vcan0 > "$OUT/candump.log" 2>/dev/null &
 cd_pid=\$!
-"$WC" drives --can vcan0 --config config/can/fd_1m5m.yaml --legs config/can/legs.yaml \
+"$WC" drives --can vcan0 --config config/can/fd_1m5m.yaml --legs hil/main/legs_settled.yaml \
   --period-us \$period --summary "$OUT/drives.json" > "$OUT/drives.log" 2>&1 &
 dr_pid=\$!
 sleep 0.3
