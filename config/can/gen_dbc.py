@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes config/can/wavecue_canopen.dbc: every frame the wavecue master and the six legs put
 on the bus (NMT, SYNC, EMCY, RPDO1, TPDO1, SDO both ways, heartbeats of the drives and of the
-master, node 127). Positions are int32 counts of 1 um of leg length, so the DBC scales them
+master, node 127) and the instrumented helm (0x1A0). Positions are int32 counts of 1 um of leg length, so the DBC scales them
 by 1e-6 to metres. The TPDO is the 6-byte one of the shipped layouts (no velocity).
 Run: python3 config/can/gen_dbc.py > config/can/wavecue_canopen.dbc"""
 NODES = range(1, 7)
@@ -12,7 +12,7 @@ w = out.append
 w('VERSION "wavecue CANopen 1"\n')
 w("NS_ :\n\tCM_\n\tVAL_\n\tBA_DEF_\n\tBA_\n")
 w("BS_:\n")
-w("BU_: Master " + " ".join(drives) + "\n")
+w("BU_: Master HELM " + " ".join(drives) + "\n")
 all_drives = ",".join(drives)
 
 
@@ -46,6 +46,13 @@ for n in NODES:
             f'{name}_Subindex_{n} : 24|8@1+ (1,0) [0|255] "" {rx}',
             f'{name}_Data_{n} : 32|32@1+ (1,0) [0|4294967295] "" {rx}'])
     msg(0x700 + n, f"Heartbeat_{n}", 1, d, [f'Heartbeat_State_{n} : 0|8@1+ (1,0) [0|127] "" Master'])
+# The instrumented helm (docs/realtime.md): id 0x1A0, the TPDO1 slot of node 32, which no
+# drive uses; the controller refuses wrong DLC, FD, out-of-range values and a clear valid bit.
+msg(0x1A0, "HELM", 6, "HELM", [
+    'throttle : 0|16@1- (0.0001,0) [-1|1] "" Master',
+    'rudder : 16|16@1- (0.01,0) [-60|60] "deg" Master',
+    'counter : 32|8@1+ (1,0) [0|255] "" Master',
+    'valid : 40|1@1+ (1,0) [0|1] "" Master'])
 msg(0x700 + MASTER, "Heartbeat_Master", 1, "Master",
     [f'Heartbeat_State_Master : 0|8@1+ (1,0) [0|127] "" {all_drives}'])
 
