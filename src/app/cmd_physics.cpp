@@ -60,11 +60,20 @@ void run(const ManeuverArgs& a) {
   if (!a.no_plot) {
     const std::string script = src + "/scripts/plot_maneuver.py";
     if (!fs::exists(script)) throw std::runtime_error("plot script not found: " + script);
-    if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    // The first python3 that has matplotlib (PATH may hold one without it, e.g. pyenv).
+    std::string py;
+    for (const char* cand : {"python3", "/usr/bin/python3"}) {
+      const std::string probe = std::string(cand) + " -c 'import matplotlib' >/dev/null 2>&1";
+      if (std::system(probe.c_str()) == 0) {
+        py = cand;
+        break;
+      }
+    }
+    if (py.empty())
       throw std::runtime_error(
           "plots need python3 with matplotlib (Debian: apt-get install python3-matplotlib); "
           "the CSV is in " + csv + "; use --no-plot to skip the plots");
-    const std::string cmd = "python3 " + shell_quote(script) + " " + shell_quote(csv) + " " +
+    const std::string cmd = py + " " + shell_quote(script) + " " + shell_quote(csv) + " " +
                             shell_quote(a.name) + " >/dev/null";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plotting failed: " + cmd);
     j["plots"] = (fs::path(a.out) / (a.name + "_*.png")).string();
