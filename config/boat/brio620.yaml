@@ -52,6 +52,11 @@ engine:
   idle_rpm: 800                          # addition: idle governor (throttle 0 holds 800 rpm)
   idle_governor_gain_N_m_per_rpm: 1.0
   rev_limit_rpm: 6300                    # DF140 limiter (no torque above)
+  # Part throttle (the paper leaves tau(w, T) open): the throttle limits the air flow to
+  # a = T^n of wide-open flow, so tau = min(tau_full(w), a P_full / w), P_full = peak of
+  # tau_full w (262 kW here). T = 1 is Table 2 exactly. Replaces |T| tau_full, which made the
+  # engine bistable at T 0.4-0.6 (engine.hpp). n = 2: a progressive throttle (idle ~ T < 0.15).
+  throttle_air_flow_exponent: 2
 
 propeller:
   steering_x_deg: [[-60, -1], [-30, -0.5], [0, 0], [30, 0.5], [60, 1]]     # Table 2 (x)

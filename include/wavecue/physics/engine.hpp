@@ -1,7 +1,18 @@
 #pragma once
 // Outboard engine, steering and propeller of the paper (Casas et al. 2012, eqs. 7-14).
 //
-//   tau_e    = f(w_e, T)            = |T| * tau_full(w_e) + idle governor        (7)
+//   tau_e    = f(w_e, T) = max(min(tau_full(w_e), a(|T|) * P_full / w_e), governor)  (7)
+//              a(T) = T^n   air flow through the throttle as a fraction of wide-open flow
+//              P_full = max over w of tau_full(w) * w (the full-throttle power peak)
+//   The paper leaves the part-throttle form open. A pure multiple |T| * tau_full makes the
+//   engine bistable at mid throttle with Table 2 (0.5 * 100 N m at 800 rpm < k1 + k2 w), so
+//   the throttle is read as what it is on a spark-ignition engine: it limits the AIR FLOW
+//   (mass per second). Torque is air per revolution, so at part throttle the torque is the
+//   full-load torque where the engine cannot swallow more air (low rpm) and a power ceiling
+//   a(T) P_full / w above. At T = 1 the ceiling is never below tau_full (P_full is the peak),
+//   so full throttle is exactly Table 2. Uniqueness: tau_full - k1 - k2 w > 0 from 0 up to
+//   the full-throttle equilibrium and a P/w - k1 - k2 w is strictly decreasing, so the net
+//   torque changes sign once: ONE equilibrium for every throttle (tested on T = 0..1).
 //   tau_n    = tau_e - k1 - k2*w_e - k3*dw_e                                      (8)
 //   dw_e     = (tau_e - k1 - k2*w_e) / (I_e + k3)    (eqs. 8 + 10 solved for dw_e)  (10)
 //   w_e     += dw_e * dt                                                          (9)
@@ -39,6 +50,8 @@ struct EngineParams {
   double idle_rad_s = 83.8;          // governor holds this at zero throttle (800 rpm)
   double idle_gain_N_m_s_rad = 5.0;  // governor gain (torque per rad/s below idle)
   double max_rad_s = 680.0;          // rev limiter: no torque above this
+  double throttle_flow_exponent = 2.0;  // n in a(T) = T^n (throttle plate: progressive)
+  double full_power_W = 0.0;         // P_full; <= 0: derived from torque_full_N_m on use
   PiecewiseLinear steer_x;           // rudder rad -> paper's lateral component d_x
   PiecewiseLinear steer_y;           // rudder rad -> paper's axial component d_y (-1)
   double max_rudder_rad = 1.0472;    // helm clamp (the table's range)
@@ -58,6 +71,9 @@ double engine_torque(const EngineParams& p, double w_rad_s, double throttle) noe
 /// Propeller force in B (14) for engine speed w and helm (throttle sign = gear).
 Eigen::Vector3d propeller_force_B(const EngineParams& p, double w_rad_s, double throttle,
                                   double rudder_rad) noexcept;
+
+/// P_full = max over [0, max_rad_s] of tau_full(w) w, exact per segment (load time).
+double engine_full_power_W(const EngineParams& p) noexcept;
 
 /// The engine speed where engine_accel() = 0 at throttle T (bisection, for tests/docs).
 double engine_equilibrium_rad_s(const EngineParams& p, double throttle) noexcept;

@@ -69,6 +69,9 @@ BoatConfig load(const config::Node& root, const std::string& base_dir) {
   E.idle_gain_N_m_s_rad = e.number("idle_governor_gain_N_m_per_rpm", 0.0, 100.0) * 60.0 / kTwoPi;
   E.max_rad_s = rpm_to_rad_s(e.number("rev_limit_rpm", 1000.0, 20000.0));
   if (!(E.max_rad_s > E.idle_rad_s)) e.fail("rev_limit_rpm", "must be above idle_rpm");
+  E.throttle_flow_exponent = e.number_or("throttle_air_flow_exponent", 2.0, 0.5, 4.0);
+  E.full_power_W = engine_full_power_W(E);
+  if (!(E.full_power_W > 0.0)) e.fail("full_throttle_torque_rpm_N_m", "gives no power");
 
   const config::Node s = root.child("propeller");
   E.steer_x = deg_table(s, "steering_x_deg", -10.0, 10.0);

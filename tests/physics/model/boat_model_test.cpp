@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -314,20 +315,33 @@ TEST(Faces, FaceBehindAnotherShipGetsNoWind) {
   EXPECT_NEAR(shadow.breakdown.air.F_B.x(), open.breakdown.air.F_B.x(), 1e-9);
 }
 
-// KNOWN LIMIT (docs/physics.md): with the calibrated friction, throttles of ~0.4-0.6 have two
-// equilibria (idle ~740 rpm and ~2,900 rpm at 0.5): T x full torque barely exceeds friction at
-// idle. 0.3, 0.7 and 1.0 have one.
+// Every throttle 0.0, 0.05, ..., 1.0 settles at one rpm from idle, from standstill and from
+// above (the air-flow throttle map, engine.hpp: the |T| tau_full map was bistable at 0.4-0.6).
+// Also: the net torque changes sign exactly once over 0..8,000 rpm (one equilibrium), and
+// the settled rpm rises with throttle.
 TEST(Engine, SettlesAtSameRpmForSameThrottleFromAnyStart) {
   const BoatConfig c = brio();
-  for (double T : {0.3, 1.0}) {
+  double previous = 0.0;
+  for (int k = 0; k <= 20; ++k) {
+    const double T = 0.05 * k;
     std::vector<double> ends;
-    for (double rpm0 : {0.0, 800.0, 3000.0, 6000.0, 8000.0}) {
+    for (double rpm0 : {0.0, 800.0, 3000.0, 6300.0, 8000.0}) {
       double w = rpm_to_rad_s(rpm0);
-      for (int i = 0; i < 120000; ++i) w = std::max(0.0, w + 1e-3 * engine_accel(c.engine, w, T));
+      for (int i = 0; i < 60000; ++i) w = std::max(0.0, w + 1e-3 * engine_accel(c.engine, w, T));
       ends.push_back(rad_s_to_rpm(w));
     }
     for (double e : ends) EXPECT_NEAR(e, ends[0], 1.0) << "throttle " << T << " from " << ends[0];
-    std::printf("throttle %.1f settles at %.1f rpm\n", T, ends[0]);
+    int sign_changes = 0;
+    double last = engine_accel(c.engine, rpm_to_rad_s(1.0), T);
+    for (double rpm = 2.0; rpm <= 8000.0; rpm += 1.0) {
+      const double a = engine_accel(c.engine, rpm_to_rad_s(rpm), T);
+      if ((a > 0.0) != (last > 0.0)) ++sign_changes;
+      last = a;
+    }
+    EXPECT_EQ(sign_changes, 1) << "throttle " << T;
+    EXPECT_GE(ends[0], previous - 1.0) << "rpm must not fall as throttle rises, T " << T;
+    previous = ends[0];
+    std::printf("throttle %.2f settles at %.1f rpm\n", T, ends[0]);
   }
   const double full = rad_s_to_rpm(engine_equilibrium_rad_s(c.engine, 1.0));
   std::printf("full-throttle equilibrium %.1f rpm\n", full);
@@ -443,6 +457,61 @@ TEST(BadConfig, RefusedAtLoadWithFileAndKey) {
                  "planing_lfit");
   expect_refused(replaced(t, "water_density_kg_m3: 1025", "water_density_kg_m3: -1"),
                  "water_density_kg_m3");
+}
+
+// The boat-following SeaPatch (BoatConfig::SeaSampling::kPatch, 0.25 m, refreshed every step)
+// against direct evaluation at every cube: 10 s under way on a 16-component Hs 1 m sea. The
+// interpolation error of the surface is <= A (pi d / L)^2 / 2 per component (about 1 cm for the
+// shortest, steepest components here), so the motion must agree closely; the bounds below are
+// about 3x what was measured (docs/physics.md "Speed") and far below the motion itself.
+TEST(SeaPatch, MotionAgreesWithDirectEvaluationOnAWavySea) {
+  SeaState st;
+  st.hs_m = 1.0;
+  st.components = 16;
+  const GerstnerSea sea = GerstnerSea::from_state(st);
+  BoatConfig direct = brio(), patched = brio();
+  direct.sea_sampling = BoatConfig::SeaSampling::kDirect;
+  patched.sea_sampling = BoatConfig::SeaSampling::kPatch;
+  BoatModel a(direct, sea), b(patched, sea);
+  double max_dz = 0, max_droll = 0, max_dpitch = 0, max_dxy = 0, max_roll = 0;
+  for (int i = 0; i < 10000; ++i) {
+    ASSERT_TRUE(a.step({0.6, 0.1}, kNsPerMs).ok());
+    ASSERT_TRUE(b.step({0.6, 0.1}, kNsPerMs).ok());
+    const BoatState &sa = a.state(), &sb = b.state();
+    ASSERT_FALSE(sa.forces.sea_from_patch);
+    ASSERT_TRUE(sb.forces.sea_from_patch);
+    ASSERT_EQ(sb.forces.sea_patch_outside, 0);
+    max_dz = std::max(max_dz, std::fabs(sa.p_WB.z() - sb.p_WB.z()));
+    max_dxy = std::max(max_dxy, (sa.p_WB.head<2>() - sb.p_WB.head<2>()).norm());
+    max_droll = std::max(max_droll, std::fabs(sa.roll_rad() - sb.roll_rad()));
+    max_dpitch = std::max(max_dpitch, std::fabs(sa.pitch_rad() - sb.pitch_rad()));
+    max_roll = std::max(max_roll, std::fabs(sa.roll_rad()));
+  }
+  RecordProperty("max_dz_mm", static_cast<int>(1000 * max_dz));
+  std::printf("patch vs direct over 10 s: |dz| %.4f m, |dxy| %.4f m, |droll| %.3f deg, "
+              "|dpitch| %.3f deg (roll up to %.2f deg)\n",
+              max_dz, max_dxy, max_droll * 180 / M_PI, max_dpitch * 180 / M_PI,
+              max_roll * 180 / M_PI);
+  EXPECT_GT(max_roll, 0.5 * M_PI / 180);  // the sea does move the boat
+  EXPECT_LT(max_dz, 0.05);
+  EXPECT_LT(max_dxy, 0.5);
+  EXPECT_LT(max_droll, 1.0 * M_PI / 180);
+  EXPECT_LT(max_dpitch, 1.0 * M_PI / 180);
+}
+
+TEST(SeaPatch, AutoPicksPatchOnlyWhenCheaper) {
+  SeaState st;
+  st.components = 16;
+  const GerstnerSea sea = GerstnerSea::from_state(st);
+  const FlatSea flat;
+  BoatModel small(brio(), sea);  // 549 cubes: the patch (~1000 nodes) would cost more
+  EXPECT_FALSE(small.state().forces.sea_from_patch);
+  BoatConfig fine = brio();
+  fine.hull = box_boat(60, 20, 10, 0.1, 300).hull;  // 12,000 cubes
+  BoatModel big(fine, sea);
+  EXPECT_TRUE(big.state().forces.sea_from_patch);
+  BoatModel big_flat(fine, flat);  // no wave sum to save
+  EXPECT_FALSE(big_flat.state().forces.sea_from_patch);
 }
 
 }  // namespace
