@@ -268,6 +268,16 @@ FkResult Stewart::forward(const LegLengths& legs, const PlatformPose& guess,
 }
 
 WorkspaceCheck Stewart::check(const PlatformPose& q) const noexcept {
+  return check(q, CheckLevel::kFull);
+}
+
+LegLengths Stewart::inverse_and_check(const PlatformPose& q, WorkspaceCheck& w,
+                                      CheckLevel level) const noexcept {
+  w = check(q, level);
+  return w.legs_m;
+}
+
+WorkspaceCheck Stewart::check(const PlatformPose& q, CheckLevel level) const noexcept {
   WorkspaceCheck w;
   const bool fin = finite_pose(q);
   const Eigen::Matrix3d R = rotation_of(q);
@@ -302,13 +312,15 @@ WorkspaceCheck Stewart::check(const PlatformPose& q) const noexcept {
         w.closest_legs = {i, j};
       }
     }
-  w.condition_number = condition_number(q);
+  w.condition_checked = level == CheckLevel::kFull;
+  w.condition_number = w.condition_checked ? condition_number(q)
+                                           : std::numeric_limits<double>::quiet_NaN();
 
   // Comparisons written so that NaN fails every one of them.
   w.stroke_ok = fin && w.min_stroke_margin_m >= 0.0;
   w.cones_ok = fin && w.min_cone_margin_rad >= 0.0;
   w.clearance_ok = fin && w.min_clearance_m >= 0.0;
-  w.condition_ok = fin && w.condition_number <= cfg_.condition_max;
+  w.condition_ok = w.condition_checked ? fin && w.condition_number <= cfg_.condition_max : true;
   w.reachable = w.stroke_ok && w.cones_ok && w.clearance_ok && w.condition_ok;
   return w;
 }

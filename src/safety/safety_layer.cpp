@@ -70,6 +70,15 @@ namespace {
 constexpr double kLookaheadMargin_m = 0.002;
 constexpr double kPathCheckBand_m = 0.03;  // check the braking path when a leg is this near an end
 constexpr int kPathPoints = 8;
+// Bisection steps of the leg-space scaling: s to 1/1024 of the step alpha - beta. Bounds a
+// cycle to 3 + kScaleSteps evaluations of G (header). 6 steps was tried: in the shaping
+// benchmark the coarser s left states from which neither fallback met the leg limits
+// (6 LEG_ENVELOPE fallback failures in ~10^5 cycles), so 10 stays until that is understood.
+constexpr int kScaleSteps = 10;
+// The condition number (a 6x6 eigen solve, ~2.4 us) is evaluated on the emitted pose once every
+// kConditionEvery cycles: it changes slowly (the pose moves < 1 mm and a few mrad in 8 ms at the
+// velocity limits) and is not a reason to reject a step (the Table 1 box is far from singular).
+constexpr std::uint64_t kConditionEvery = 8;
 // Leg speed kept in reserve by the look-ahead: with the pose velocities falling, a leg's speed
 // can still grow a little while the Jacobian turns along the braking path (measured < 1.5 %).
 constexpr double kLookaheadSpeedReserve = 0.03;
@@ -319,7 +328,13 @@ int SafetyLayer::legs_ok(const std::array<double, kDofCount>& alpha, LegLengths&
     dv[i] = alpha[i] * std::fabs(alpha[i]) / (2.0 * cfg_.axis[i].j_max) + 0.5 * alpha[i] * T_;
   }
   pose = PlatformPose::from_array(x);
-  legs = kin_.inverse(pose);
+  // One IK + the cheap workspace check (stroke, cones, clearance) from the same leg vectors;
+  // conditioning is monitored on the emitted pose only (limit_and_emit).
+  kinematics::WorkspaceCheck w;
+  if (cfg_.check_workspace)
+    legs = kin_.inverse_and_check(pose, w, kinematics::CheckLevel::kFast);
+  else
+    legs = kin_.inverse(pose);
   const double Ls = cfg_.leg_speed_max_m_s;
   // A candidate keeps one jerk step of leg acceleration in reserve for the brake after it.
   const double La = fallback ? cfg_.leg_accel_max_m_s2 : cfg_.leg_accel_max_m_s2 - leg_acc_reserve_;
@@ -333,10 +348,7 @@ int SafetyLayer::legs_ok(const std::array<double, kDofCount>& alpha, LegLengths&
     if (std::fabs(u) > Ls || std::fabs(acc) > cfg_.leg_accel_max_m_s2) return 0;
     if (std::fabs(acc) > La) hard_only = true;
   }
-  if (cfg_.check_workspace) {
-    const kinematics::WorkspaceCheck w = kin_.check(pose);
-    if (!w.cones_ok || !w.clearance_ok) return 0;
-  }
+  if (cfg_.check_workspace && (!w.cones_ok || !w.clearance_ok)) return 0;
   if (hard_only) return 1;
   // Look-ahead 1: the legs where the pose-space brake would stop, inside the stroke by a path
   // margin. Near the stroke ends the braking PATH is checked too: IK at 8 points of the axes'
@@ -409,7 +421,7 @@ void SafetyLayer::limit_and_emit(const std::array<double, kDofCount>& x_star,
       double lo = 0.0, hi = 1.0;
       LegLengths l_lo = g1 == 2 ? l1 : l2;
       PlatformPose p_lo = g1 == 2 ? p1 : p2;
-      for (int k = 0; k < 10; ++k) {
+      for (int k = 0; k < kScaleSteps; ++k) {
         const double s = 0.5 * (lo + hi);
         std::array<double, kDofCount> mix{};
         for (int i = 0; i < kDofCount; ++i) mix[i] = beta[i] + s * (alpha[i] - beta[i]);
@@ -456,6 +468,11 @@ void SafetyLayer::limit_and_emit(const std::array<double, kDofCount>& x_star,
   legs_prev_ = legs_;
   legs_ = legs;
   out_.pose = pose;
+  if (cfg_.check_workspace && counters_.cycles % kConditionEvery == 0) {
+    out_.condition_number = kin_.condition_number(pose);
+    ++counters_.condition_checks;
+    if (!(out_.condition_number <= kin_.config().condition_max)) ++counters_.condition_exceeded;
+  }
 }
 
 void SafetyLayer::hold_emit() noexcept {

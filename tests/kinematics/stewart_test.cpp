@@ -450,4 +450,68 @@ TEST(Stewart, InverseForwardCheckAndRatesAllocateNothing) {
   EXPECT_TRUE(std::isfinite(sink));
 }
 
+TEST(Stewart, FastCheckAgreesWithTheFullCheckOnEveryFlagButConditioning) {
+  // Dense random sample over a box 1.6x Table 1 (so every flag is seen both ways), plus
+  // non-finite poses: the fast check must give the same legs, margins and flags, skip only κ.
+  const Stewart st(default_cfg());
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> u(-1.6, 1.6);
+  int n_unreach = 0, n_stroke = 0, n_cone = 0, n_clear = 0;
+  for (int k = 0; k < 200000; ++k) {
+    PlatformPose q{0.085 * u(rng), 0.085 * u(rng), 0.085 * u(rng), deg_to_rad(25) * u(rng),
+                   deg_to_rad(25) * u(rng), deg_to_rad(30) * u(rng)};
+    if (k % 5000 == 0) q.pitch_rad = std::nan("");
+    const WorkspaceCheck full = st.check(q);
+    const WorkspaceCheck fast = st.check(q, CheckLevel::kFast);
+    WorkspaceCheck fused;
+    const LegLengths legs = st.inverse_and_check(q, fused);
+    const LegLengths ik = st.inverse(q);
+    ASSERT_EQ(fast.stroke_ok, full.stroke_ok) << k;
+    ASSERT_EQ(fast.cones_ok, full.cones_ok) << k;
+    ASSERT_EQ(fast.clearance_ok, full.clearance_ok) << k;
+    ASSERT_EQ(fused.stroke_ok, full.stroke_ok) << k;
+    ASSERT_EQ(fused.cones_ok, full.cones_ok) << k;
+    ASSERT_EQ(fused.clearance_ok, full.clearance_ok) << k;
+    ASSERT_EQ(fast.reachable, full.stroke_ok && full.cones_ok && full.clearance_ok) << k;
+    ASSERT_FALSE(fast.condition_checked);
+    ASSERT_TRUE(full.condition_checked);
+    ASSERT_TRUE(std::isnan(fast.condition_number));
+    if (std::isfinite(q.pitch_rad)) {
+      ASSERT_EQ(fast.min_stroke_margin_m, full.min_stroke_margin_m) << k;
+      ASSERT_EQ(fast.min_cone_margin_rad, full.min_cone_margin_rad) << k;
+      ASSERT_EQ(fast.min_clearance_m, full.min_clearance_m) << k;
+      for (int i = 0; i < kLegCount; ++i) {
+        ASSERT_EQ(legs[i], ik[i]) << k;  // the fused IK is the plain IK, bit for bit
+        ASSERT_EQ(fused.legs_m[i], ik[i]) << k;
+      }
+    }
+    n_unreach += full.reachable ? 0 : 1;
+    n_stroke += full.stroke_ok ? 0 : 1;
+    n_cone += full.cones_ok ? 0 : 1;
+    n_clear += full.clearance_ok ? 0 : 1;
+  }
+  // The sample must exercise the flags, or the agreement above proves little.
+  EXPECT_GT(n_unreach, 1000);
+  EXPECT_GT(n_stroke, 1000);
+  EXPECT_GT(n_cone, 0);
+  EXPECT_GT(n_clear, 0);
+  RecordProperty("failed_stroke", n_stroke);
+  RecordProperty("failed_cone", n_cone);
+  RecordProperty("failed_clearance", n_clear);
+}
+
+TEST(Stewart, FastCheckAllocatesNothing) {
+  const Stewart st(default_cfg());
+  const PlatformPose q = pose_deg(0.03, -0.02, 0.05, 12, -8, 15);
+  double sink = 0;
+  wavecue::test::AllocationCounter counter;
+  for (int k = 0; k < 1000; ++k) {
+    WorkspaceCheck w;
+    const LegLengths l = st.inverse_and_check(q, w);
+    sink += l[0] + w.min_clearance_m + st.check(q, CheckLevel::kFast).min_cone_margin_rad;
+  }
+  EXPECT_EQ(counter.allocations(), 0u);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
 }  // namespace

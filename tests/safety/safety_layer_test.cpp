@@ -111,6 +111,11 @@ TEST(SafetyStates, CornerCueStopsAtTheLegEnvelope) {
   EXPECT_GT(r.layer->counters().leg_scaled_cycles, 0u);
   EXPECT_EQ(r.layer->counters().leg_fallback_failures, 0u);
   EXPECT_TRUE(r.monitor_ok) << r.monitor.first_violation();
+  // Conditioning is monitored on the emitted pose every 8th cycle; at the envelope it holds.
+  EXPECT_GE(r.layer->counters().condition_checks, 1500u / 8u);
+  EXPECT_EQ(r.layer->counters().condition_exceeded, 0u);
+  EXPECT_GT(r.layer->output().condition_number, 1.0);
+  EXPECT_LE(r.layer->output().condition_number, r.pf.condition_max);
 }
 
 TEST(SafetyStates, RefusedCommandsChangeNothing) {

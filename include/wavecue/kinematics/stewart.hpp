@@ -46,6 +46,11 @@
 //             minus leg_diameter_m, minus leg_clearance_min_m
 //   condition κ ≤ condition_max
 //   reachable = all four flags (and a finite pose).
+//   CheckLevel::kFast skips the condition number (the 6×6 eigen solve, ~2/3 of a full check):
+//   stroke, cones and clearance are computed exactly as by the full check (same code, same
+//   flags); condition_checked = false, condition_number = NaN, condition_ok = true and
+//   reachable = stroke_ok && cones_ok && clearance_ok. inverse_and_check() returns the leg
+//   lengths of IK and the check from ONE evaluation of R and the six leg vectors.
 //
 // REAL TIME  Every member function is noexcept, allocation-free (Eigen fixed-size only) and
 // bounded; the object is built once from a PlatformConfig and never changes.
@@ -113,7 +118,11 @@ struct WorkspaceCheck {
   double condition_number = 0;
   bool condition_ok = false;
   bool reachable = false;         // all of the above
+  bool condition_checked = true;  // false for CheckLevel::kFast (conditioning not evaluated)
 };
+
+/// kFull: every test of check(); kFast: all but the condition number (per-cycle use).
+enum class CheckLevel : std::uint8_t { kFull = 0, kFast };
 
 class Stewart {
  public:
@@ -143,6 +152,12 @@ class Stewart {
 
   /// Stroke, cones, leg-leg clearance and conditioning at q.
   WorkspaceCheck check(const PlatformPose& q) const noexcept;
+  /// The same at the given level (kFull is check(q)).
+  WorkspaceCheck check(const PlatformPose& q, CheckLevel level) const noexcept;
+  /// IK and the check from one computation of R and the legs: returns inverse(q), fills *w
+  /// (w.legs_m equals the returned lengths).
+  LegLengths inverse_and_check(const PlatformPose& q, WorkspaceCheck& w,
+                               CheckLevel level = CheckLevel::kFast) const noexcept;
 
   /// Legs at the home pose (all q = 0).
   const LegLengths& home_legs() const noexcept { return home_legs_; }

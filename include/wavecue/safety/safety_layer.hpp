@@ -31,6 +31,12 @@
 //      What is proved: pose space (axis_limiter.hpp). What is checked, not proved: that the
 //      brake β never needs more leg stroke than the look-ahead kept free; the property test,
 //      the fuzzer and the certification battery measure it (docs/safety.md).
+//   COST BOUND  G costs at most 9 IK (sample, stop point, 7 path points), one Jacobian product
+//   and one cheap workspace check (Stewart::check(.., CheckLevel::kFast): stroke, cones,
+//   clearance from the IK's own leg vectors — no condition number). A cycle evaluates G at most
+//   3 + 10 = 13 times (α_c, β, β₂, 10 bisection steps), so the worst case is ≤ 13× a feasible
+//   cycle's leg-space work (measured ~6× the feasible cycle, docs/safety.md); κ is evaluated on the emitted pose every 8th cycle (monitored and
+//   counted, not a rejection reason: the Table 1 box is far from singular).
 //   5. watchdogs that compare the command with the drives' feedback (following error, FK)
 //   6. output: leg setpoints, pose, state, drive command, latched faults.
 //
@@ -129,6 +135,7 @@ struct SafetyOutput {
   bool shaped = false;                 // the cue was not passed through unchanged
   bool leg_scaled = false;             // leg-space scaling was active this cycle
   std::uint32_t overruns_in_window = 0;
+  double condition_number = 0;         // κ of the emitted pose, refreshed every 8th cycle
 };
 
 struct SafetyCounters {
@@ -142,6 +149,8 @@ struct SafetyCounters {
   std::uint64_t fk_checks = 0;
   std::uint64_t fk_failures = 0;
   std::uint64_t refused_commands = 0;
+  std::uint64_t condition_checks = 0;       // κ evaluations on the emitted pose
+  std::uint64_t condition_exceeded = 0;     // of which κ > condition_max (monitored, counted)
 };
 
 class SafetyLayer {

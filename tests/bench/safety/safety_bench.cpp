@@ -74,6 +74,9 @@ void run(benchmark::State& st, CueFn cue) {
   st.counters["shaped_pct"] = 100.0 * static_cast<double>(f.layer.counters().shaped_cycles) /
                               static_cast<double>(f.layer.counters().cycles);
   st.counters["state_engaged"] = f.layer.state() == SafetyState::kEngaged ? 1 : 0;
+  st.counters["worst_fault"] = static_cast<double>(f.layer.output().worst_fault);  // 8 = none
+  st.counters["fallback_fail"] = static_cast<double>(f.layer.counters().leg_fallback_failures);
+  st.counters["lookahead_miss"] = static_cast<double>(f.layer.counters().leg_lookahead_misses);
 }
 }  // namespace
 
