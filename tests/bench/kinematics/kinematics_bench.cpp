@@ -149,6 +149,37 @@ void BM_CycleIkRatesCheck(benchmark::State& state) {
 }
 BENCHMARK(BM_CycleIkRatesCheck);
 
+// The cheap per-cycle check (no condition number), and IK + that check from one evaluation.
+void BM_CheckFast(benchmark::State& state) {
+  const Stewart& st = platform();
+  int k = 0;
+  test::AllocationCounter c;
+  for (auto _ : state) {
+    WorkspaceCheck w = st.check(pose_at(k++), CheckLevel::kFast);
+    benchmark::DoNotOptimize(w);
+  }
+  report_allocs(state, c);
+}
+BENCHMARK(BM_CheckFast);
+
+void BM_CycleIkRatesCheckFast(benchmark::State& state) {
+  const Stewart& st = platform();
+  const PlatformPose qd{0.1, 0.1, 0.1, 0.3, 0.3, 0.3};
+  int k = 0;
+  test::AllocationCounter c;
+  for (auto _ : state) {
+    const PlatformPose q = pose_at(k++);
+    WorkspaceCheck w;
+    LegLengths l = st.inverse_and_check(q, w, CheckLevel::kFast);
+    LegLengths r = st.leg_rates(q, qd);
+    benchmark::DoNotOptimize(l);
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(w);
+  }
+  report_allocs(state, c);
+}
+BENCHMARK(BM_CycleIkRatesCheckFast);
+
 }  // namespace
 
 BENCHMARK_MAIN();
