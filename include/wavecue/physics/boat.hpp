@@ -121,6 +121,19 @@ struct BoatConfig {
   double max_speed_m_s = 60.0;
   double max_rate_rad_s = 20.0;
   double max_depth_m = 20.0;        // of B's origin below the calm surface
+  // Sea sampling (set in code, not read from YAML; docs/physics.md "Speed").
+  //   kDirect: Sea::evaluate at every cube centre (cost ~ cubes x components).
+  //   kPatch:  a boat-following SeaPatch (spacing sea_patch_spacing_m, covering the hull's
+  //            horizontal footprint at any attitude) is refreshed every sea_patch_refresh_steps
+  //            evaluations and bilinearly interpolated at the cubes (error <= A (pi d / L)^2 / 2
+  //            per component of amplitude A, wavelength L, spacing d, plus a time lag of up to
+  //            refresh_steps - 1 steps when that is > 1).
+  //   kAuto:   kPatch when the sea has wave components and the patch has at most half as many
+  //            nodes as there are cubes (then it is cheaper), else kDirect. Default.
+  enum class SeaSampling : std::uint8_t { kAuto, kDirect, kPatch };
+  SeaSampling sea_sampling = SeaSampling::kAuto;
+  double sea_patch_spacing_m = 0.25;
+  int sea_patch_refresh_steps = 1;
 };
 
 /// Loads config/boat/*.yaml (its `hull:` mapping is read by wavecue_hull). Every value typed,

@@ -56,9 +56,15 @@ class WaterlineTable {
   double h_max() const noexcept { return h_max_; }
   int intervals() const noexcept { return K_; }
   const std::array<double, kCols>& row(int j) const noexcept { return rows_[j]; }
+  /// Raw access for batched kernels (boat_model.cpp): rows are contiguous, stride kCols;
+  /// row j covers h = -h_max + j / inv_dh. lookup() is the reference of the arithmetic.
+  const double* data() const noexcept { return rows_[0].data(); }
+  double inv_dh() const noexcept { return inv_dh_; }
 
  private:
   std::array<std::array<double, kCols>, kMaxIntervals + 1> rows_{};
+  static_assert(sizeof(std::array<std::array<double, kCols>, 2>) == 2 * kCols * sizeof(double),
+                "rows must be contiguous for data()");
   double h_max_ = 0.0, inv_dh_ = 0.0, k_ = 0.0;
   int K_ = 2;
 };

@@ -12,21 +12,31 @@
 
 namespace wavecue::physics {
 
-// Scratch arrays, one entry per cube, allocated once.
+// Scratch arrays, one entry per cube, allocated once (SoA: every pass is a flat loop).
 class ForceWorkspace {
  public:
   explicit ForceWorkspace(std::size_t n)
       : cx(n), cy(n), cz(n), xw(n), yw(n), zw(n), eta(n), svx(n), svy(n), svz(n),
-        shadow(n, 0) {}
+        shadow(n, 0) {
+    for (auto& e : exposed) e.assign(n, 0.0);
+    for (auto& s : wind_on) s.assign(n, 1.0);
+  }
   std::vector<double> cx, cy, cz;       // cube centres relative to the CoM, B
   std::vector<double> xw, yw, zw;       // cube centres in W (this evaluation)
   std::vector<double> eta, svx, svy, svz;  // sea samples
   std::vector<std::uint8_t> shadow;     // bit f: wind zeroed on face f
+  std::array<std::vector<double>, 6> exposed;  // 1.0 where face f is exposed (load time)
+  std::array<std::vector<double>, 6> wind_on;  // 0.0 where face f is wind-shadowed, else 1.0
+  bool wind_all_on = true;              // wind_on is all 1.0
   WaterlineTable table;
   double mass = 0.0;
   Eigen::Vector3d p_BCm = Eigen::Vector3d::Zero();
   Eigen::Matrix3d I_B = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d I_B_inv = Eigen::Matrix3d::Identity();
+  // Sea patch (BoatConfig::SeaSampling); null when sampling directly.
+  std::unique_ptr<SeaPatch> patch;
+  int patch_age = 0;                    // evaluations since the last refresh
+  bool patch_valid = false;
 };
 
 namespace {
@@ -52,6 +62,159 @@ bool ray_hits_box(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double ran
     if (t0 > t1) return false;
   }
   return true;
+}
+
+// The per-cube force kernel (pass 3 + 4 fused: the reductions are OpenMP-simd reductions, so the
+// loop vectorises; -fopenmp-simd, -O3 and the AVX2 clone are set in CMakeLists.txt). Branch-free:
+// face exposure and wind shadow are 0/1 factors, the waterline table is a gathered lookup.
+struct KernelIn {
+  std::size_t n;
+  const double *cx, *cy, *cz, *zw, *eta, *svx, *svy, *svz, *infl;
+  const double* e[6];       // exposure factors
+  const double* won[6];     // wind-on factors
+  const double* tab;        // waterline rows, stride WaterlineTable::kCols
+  double h_max, inv_dh, kk;
+  int K;
+  double vCx, vCy, vCz, omx, omy, omz;   // CoM velocity and angular velocity, B
+  double rt[9];                          // R^T row-major
+  double swlx, swly, swlz;               // swell (current), W
+  double windx, windy, windz;            // wind, B
+  double cwx, cwy, cwz, cax, cay, caz, cl, sin_t0, v0, a2;
+};
+struct KernelOut {
+  double sumV = 0, sSx = 0, sSy = 0, sSz = 0, depth_sum = 0;
+  double Fwx = 0, Fwy = 0, Fwz = 0, Mwx = 0, Mwy = 0, Mwz = 0;
+  double Flz = 0, Mlx = 0, Mly = 0;
+  double Fax = 0, Fay = 0, Faz = 0, Max = 0, May = 0, Maz = 0;
+};
+
+__attribute__((target_clones("avx2", "default")))
+void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
+  constexpr int C = WaterlineTable::kCols;
+  const double* __restrict cxp = in.cx;
+  const double* __restrict cyp = in.cy;
+  const double* __restrict czp = in.cz;
+  const double* __restrict zw = in.zw;
+  const double* __restrict eta = in.eta;
+  const double* __restrict svx = in.svx;
+  const double* __restrict svy = in.svy;
+  const double* __restrict svz = in.svz;
+  const double* __restrict infl = in.infl;
+  const double *__restrict e0 = in.e[0], *__restrict e1 = in.e[1], *__restrict e2 = in.e[2],
+               *__restrict e3 = in.e[3], *__restrict e4 = in.e[4], *__restrict e5 = in.e[5];
+  const double *__restrict w0 = in.won[0], *__restrict w1 = in.won[1], *__restrict w2 = in.won[2],
+               *__restrict w3 = in.won[3], *__restrict w4 = in.won[4], *__restrict w5 = in.won[5];
+  const double* __restrict tab = in.tab;
+  const double h_max = in.h_max, inv_dh = in.inv_dh, kk = in.kk;
+  const int K = in.K;
+  const double vCx = in.vCx, vCy = in.vCy, vCz = in.vCz, omx = in.omx, omy = in.omy, omz = in.omz;
+  const double t00 = in.rt[0], t01 = in.rt[1], t02 = in.rt[2], t10 = in.rt[3], t11 = in.rt[4],
+               t12 = in.rt[5], t20 = in.rt[6], t21 = in.rt[7], t22 = in.rt[8];
+  const double swlx = in.swlx, swly = in.swly, swlz = in.swlz;
+  const double wx = in.windx, wy = in.windy, wz = in.windz;
+  const double cwx = in.cwx, cwy = in.cwy, cwz = in.cwz, cax = in.cax, cay = in.cay, caz = in.caz;
+  const double cl = in.cl, sin_t0 = in.sin_t0, v0 = in.v0, a2 = in.a2;
+  double sumV = 0, sSx = 0, sSy = 0, sSz = 0, depth_sum = 0;
+  double Fwx = 0, Fwy = 0, Fwz = 0, Mwx = 0, Mwy = 0, Mwz = 0, Flz = 0, Mlx = 0, Mly = 0;
+  double Fax = 0, Fay = 0, Faz = 0, Max = 0, May = 0, Maz = 0;
+  const std::size_t n = in.n;
+#pragma omp simd reduction(+ : sumV, sSx, sSy, sSz, depth_sum, Fwx, Fwy, Fwz, Mwx, Mwy, Mwz, \
+                               Flz, Mlx, Mly, Fax, Fay, Faz, Max, May, Maz)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double depth = zw[i] + eta[i];
+    depth_sum += depth;  // a NaN from the sea or the state shows up here
+    // WaterlineTable::lookup, inlined (same arithmetic).
+    double s = (depth + h_max) * inv_dh;
+    s = s > 0.0 ? (s < kk ? s : kk) : 0.0;
+    int j = static_cast<int>(s);
+    j = j < K ? j : K - 1;
+    const double t = s - static_cast<double>(j);
+    const double* r0 = tab + j * C;
+    const double* r1 = r0 + C;
+    const double tv = r0[0] + t * (r1[0] - r0[0]);
+    const double tm1 = r0[1] + t * (r1[1] - r0[1]);
+    const double tm2 = r0[2] + t * (r1[2] - r0[2]);
+    const double tm3 = r0[3] + t * (r1[3] - r0[3]);
+    const double A0 = r0[4] + t * (r1[4] - r0[4]);
+    const double A1 = r0[5] + t * (r1[5] - r0[5]);
+    const double A2 = r0[6] + t * (r1[6] - r0[6]);
+    const double A3 = r0[7] + t * (r1[7] - r0[7]);
+    const double A4 = r0[8] + t * (r1[8] - r0[8]);
+    const double A5 = r0[9] + t * (r1[9] - r0[9]);
+    const double cx = cxp[i], cy = cyp[i], cz = czp[i];
+    const double ws = infl[i];
+    sumV += tv * ws;
+    sSx += (cx * tv + tm1) * ws;
+    sSy += (cy * tv + tm2) * ws;
+    sSz += (cz * tv + tm3) * ws;
+    // Velocity of the cube centre in B.
+    const double vx = vCx + omy * cz - omz * cy;
+    const double vy = vCy + omz * cx - omx * cz;
+    const double vz = vCz + omx * cy - omy * cx;
+    // Apparent water velocity (swell + sea orbital - cube), in B.
+    const double swx = svx[i] + swlx, swy = svy[i] + swly, swz = svz[i] + swlz;
+    const double ux = t00 * swx + t01 * swy + t02 * swz - vx;
+    const double uy = t10 * swx + t11 * swy + t12 * swz - vy;
+    const double uz = t20 * swx + t21 * swy + t22 * swz - vz;
+    // F_k = -1/2 rho C (A+ min(u,0)^2 - A- max(u,0)^2): the face the flow hits is pushed in.
+    // Water: u(|u| + v0) - quadratic, with a linear part below v0 (radiation damping).
+    const double Ap0 = e0[i] * A0, An0 = e1[i] * A1;
+    const double Ap1 = e2[i] * A2, An1 = e3[i] * A3;
+    const double Ap2 = e4[i] * A4, An2 = e5[i] * A5;
+    const double nx = ux < 0.0 ? ux : 0.0, px = ux > 0.0 ? ux : 0.0;
+    const double ny = uy < 0.0 ? uy : 0.0, py = uy > 0.0 ? uy : 0.0;
+    const double nz = uz < 0.0 ? uz : 0.0, pz = uz > 0.0 ? uz : 0.0;
+    const double fwx = -cwx * (Ap0 * nx * (nx - v0) - An0 * px * (px + v0));
+    const double fwy = -cwy * (Ap1 * ny * (ny - v0) - An1 * py * (py + v0));
+    const double fwz = -cwz * (Ap2 * nz * (nz - v0) - An2 * pz * (pz + v0));
+    // Planing lift on the wetted bottom face (+z_B): up (-z_B), ~ |u_t| * inflow.
+    const double ut = std::sqrt(ux * ux + uy * uy);
+    const double inflow = -uz + sin_t0 * ut;
+    const double flz = -cl * Ap2 * ut * (inflow > 0.0 ? inflow : 0.0);
+    // Air: apparent wind (wind - cube) on the dry area, wind zeroed on shadowed faces.
+    const double Bp0 = e0[i] * (a2 - A0), Bn0 = e1[i] * (a2 - A1);
+    const double Bp1 = e2[i] * (a2 - A2), Bn1 = e3[i] * (a2 - A3);
+    const double Bp2 = e4[i] * (a2 - A4), Bn2 = e5[i] * (a2 - A5);
+    const double upx = w0[i] * wx - vx, unx = w1[i] * wx - vx;
+    const double upy = w2[i] * wy - vy, uny = w3[i] * wy - vy;
+    const double upz = w4[i] * wz - vz, unz = w5[i] * wz - vz;
+    const double gx = upx < 0.0 ? upx : 0.0, hx = unx > 0.0 ? unx : 0.0;
+    const double gy = upy < 0.0 ? upy : 0.0, hy = uny > 0.0 ? uny : 0.0;
+    const double gz = upz < 0.0 ? upz : 0.0, hz = unz > 0.0 ? unz : 0.0;
+    const double fax = -cax * (Bp0 * gx * gx - Bn0 * hx * hx);
+    const double fay = -cay * (Bp1 * gy * gy - Bn1 * hy * hy);
+    const double faz = -caz * (Bp2 * gz * gz - Bn2 * hz * hz);
+    Fwx += fwx; Fwy += fwy; Fwz += fwz;
+    Mwx += cy * fwz - cz * fwy;
+    Mwy += cz * fwx - cx * fwz;
+    Mwz += cx * fwy - cy * fwx;
+    Flz += flz;
+    Mlx += cy * flz;
+    Mly -= cx * flz;
+    Fax += fax; Fay += fay; Faz += faz;
+    Max += cy * faz - cz * fay;
+    May += cz * fax - cx * faz;
+    Maz += cx * fay - cy * fax;
+  }
+  o.sumV = sumV; o.sSx = sSx; o.sSy = sSy; o.sSz = sSz; o.depth_sum = depth_sum;
+  o.Fwx = Fwx; o.Fwy = Fwy; o.Fwz = Fwz; o.Mwx = Mwx; o.Mwy = Mwy; o.Mwz = Mwz;
+  o.Flz = Flz; o.Mlx = Mlx; o.Mly = Mly;
+  o.Fax = Fax; o.Fay = Fay; o.Faz = Faz; o.Max = Max; o.May = May; o.Maz = Maz;
+}
+
+// Pass 1: cube centres in W.
+__attribute__((target_clones("avx2", "default")))
+void cube_centres_W(std::size_t n, const double* __restrict cx, const double* __restrict cy,
+                    const double* __restrict cz, const double* r, double px, double py,
+                    double pz, double* __restrict xw, double* __restrict yw,
+                    double* __restrict zw) noexcept {
+  const double r00 = r[0], r01 = r[1], r02 = r[2], r10 = r[3], r11 = r[4], r12 = r[5],
+               r20 = r[6], r21 = r[7], r22 = r[8];
+  for (std::size_t i = 0; i < n; ++i) {
+    xw[i] = px + r00 * cx[i] + r01 * cy[i] + r02 * cz[i];
+    yw[i] = py + r10 * cx[i] + r11 * cy[i] + r12 * cz[i];
+    zw[i] = pz + r20 * cx[i] + r21 * cy[i] + r22 * cz[i];
+  }
 }
 
 }  // namespace
@@ -99,6 +262,33 @@ BoatModel::BoatModel(BoatConfig config, const Sea& sea)
     w.cx[i] = c.x_B()[i] - w.p_BCm.x();
     w.cy[i] = c.y_B()[i] - w.p_BCm.y();
     w.cz[i] = c.z_B()[i] - w.p_BCm.z();
+    for (int f = 0; f < 6; ++f) w.exposed[f][i] = (c.exposed_faces()[i] & (1u << f)) ? 1.0 : 0.0;
+  }
+  // Sea patch: covers the horizontal footprint of the cube centres at any attitude (a point at
+  // (cx, cy, cz) from the CoM lands within |cx| + |cz| along the heading, |cy| + |cz| across,
+  // for any roll and pitch), plus one spacing for the boat's travel between refreshes.
+  if (cfg_.sea_sampling != BoatConfig::SeaSampling::kDirect) {
+    const double d = cfg_.sea_patch_spacing_m;
+    if (!(d > 0.0) || !std::isfinite(d) || cfg_.sea_patch_refresh_steps < 1)
+      throw std::invalid_argument(cfg_.file +
+                                  ": sea patch needs spacing > 0 and refresh_steps >= 1");
+    double mx = 0.0, my = 0.0, mz = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      mx = std::max(mx, std::fabs(w.cx[i]));
+      my = std::max(my, std::fabs(w.cy[i]));
+      mz = std::max(mz, std::fabs(w.cz[i]));
+    }
+    const double margin = d + 0.5 * c.edge_m();
+    const auto nodes = [d](double half) {
+      return static_cast<std::size_t>(std::ceil(2.0 * half / d)) + 2;
+    };
+    const std::size_t nx = nodes(mx + mz + margin), ny = nodes(my + mz + margin);
+    const bool cheaper = !sea.components().empty() && 2 * nx * ny <= n;
+    if (cfg_.sea_sampling == BoatConfig::SeaSampling::kPatch || cheaper) {
+      if (nx * ny > 65536)
+        throw std::invalid_argument(cfg_.file + ": sea patch too fine for this hull (> 65536 nodes)");
+      w.patch = std::make_unique<SeaPatch>(nx, ny, d);
+    }
   }
   reset();
 }
@@ -124,6 +314,7 @@ void BoatModel::reset(const InitialState& s, time_ns t) noexcept {
   x_.engine_rad_s = s.engine_rpm > 0.0 ? rpm_to_rad_s(s.engine_rpm) : cfg_.engine.idle_rad_s;
   state_ = BoatState{};
   state_.t = t;
+  ws_->patch_valid = false;
   ForceResult f;
   evaluate(x_, Helm{}, t, f);
   publish_state(f, Helm{});
@@ -136,6 +327,7 @@ void BoatModel::set_rigid_state(const RigidState& x, time_ns t) noexcept {
   x_ = x;
   x_.q_WB.normalize();
   state_.t = t;
+  ws_->patch_valid = false;
   ForceResult f;
   evaluate(x_, state_.helm, t, f);
   publish_state(f, state_.helm);
@@ -170,28 +362,28 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   const Eigen::Vector3d n_B = Rt.col(2);  // world "down" in B
   w.table.build(a, n_B, P.table_intervals);
 
-  // Pass 1: cube centres in W (vectorisable).
+  // Pass 1: cube centres in W (vectorised).
   {
-    const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
-    const double r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
-    const double r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
-    const double px = x.p_WC.x(), py = x.p_WC.y(), pz = x.p_WC.z();
-    const double* cx = w.cx.data();
-    const double* cy = w.cy.data();
-    const double* cz = w.cz.data();
-    double* xw = w.xw.data();
-    double* yw = w.yw.data();
-    double* zw = w.zw.data();
-    for (std::size_t i = 0; i < n; ++i) {
-      xw[i] = px + r00 * cx[i] + r01 * cy[i] + r02 * cz[i];
-      yw[i] = py + r10 * cx[i] + r11 * cy[i] + r12 * cz[i];
-      zw[i] = pz + r20 * cx[i] + r21 * cy[i] + r22 * cz[i];
-    }
+    const double r[9] = {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1),
+                         R(1, 2), R(2, 0), R(2, 1), R(2, 2)};
+    cube_centres_W(n, w.cx.data(), w.cy.data(), w.cz.data(), r, x.p_WC.x(), x.p_WC.y(),
+                   x.p_WC.z(), w.xw.data(), w.yw.data(), w.zw.data());
   }
-  // The sea at every cube.
-  sea_->evaluate(SeaPoints{n, w.xw.data(), w.yw.data()}, t,
-                 SeaSamples{w.eta.data(), nullptr, nullptr, w.svx.data(), w.svy.data(),
-                            w.svz.data()});
+  // Pass 2: the sea at every cube, directly or from the boat-following patch.
+  const SeaPoints pts{n, w.xw.data(), w.yw.data()};
+  const SeaSamples smp{w.eta.data(), nullptr, nullptr, w.svx.data(), w.svy.data(), w.svz.data()};
+  int patch_outside = 0;
+  if (w.patch) {
+    if (!w.patch_valid || w.patch_age >= cfg_.sea_patch_refresh_steps) {
+      w.patch->update(*sea_, x.p_WC.x(), x.p_WC.y(), std::atan2(R(1, 0), R(0, 0)), t);
+      w.patch_valid = std::isfinite(x.p_WC.x()) && std::isfinite(x.p_WC.y());
+      w.patch_age = 0;
+    }
+    ++w.patch_age;
+    patch_outside = static_cast<int>(w.patch->interpolate(pts, smp));
+  } else {
+    sea_->evaluate(pts, t, smp);
+  }
 
   // Wind shadow (only when the scene has obstacles): ray along each exposed face normal.
   int shadowed = 0;
@@ -200,128 +392,73 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
       std::uint8_t bits = 0;
       const Eigen::Vector3d c(w.xw[i], w.yw[i], w.zw[i]);
       for (int f = 0; f < 6; ++f) {
-        if (!(cubes.exposed_faces()[i] & (1u << f))) continue;
-        const double sgn = (f & 1) ? -1.0 : 1.0;
-        const Eigen::Vector3d d = sgn * R.col(f >> 1);
-        const Eigen::Vector3d o = c + 0.5 * a * d;
-        for (std::size_t k = 0; k < n_obstacles_; ++k)
-          if (ray_hits_box(o, d, P.shadow_range_m, obstacles_[k])) {
-            bits = static_cast<std::uint8_t>(bits | (1u << f));
-            ++shadowed;
-            break;
-          }
+        double on = 1.0;
+        if (cubes.exposed_faces()[i] & (1u << f)) {
+          const double sgn = (f & 1) ? -1.0 : 1.0;
+          const Eigen::Vector3d d = sgn * R.col(f >> 1);
+          const Eigen::Vector3d o = c + 0.5 * a * d;
+          for (std::size_t k = 0; k < n_obstacles_; ++k)
+            if (ray_hits_box(o, d, P.shadow_range_m, obstacles_[k])) {
+              bits = static_cast<std::uint8_t>(bits | (1u << f));
+              ++shadowed;
+              on = 0.0;
+              break;
+            }
+        }
+        w.wind_on[f][i] = on;
       }
       w.shadow[i] = bits;
     }
+    w.wind_all_on = false;
+  } else if (!w.wind_all_on) {
+    for (auto& s : w.wind_on) std::fill(s.begin(), s.end(), 1.0);
+    w.wind_all_on = true;
   }
 
-  // Pass 2: per-cube buoyancy, air and water drag, lift.
+  // Passes 3-4: per-cube buoyancy, air and water drag, lift, and their sums (one kernel).
   const Eigen::Vector3d v_C_B = Rt * x.v_WC_W;
   const Eigen::Vector3d om = x.w_WB_B;
   const Eigen::Vector3d wind_B = Rt * cfg_.wind_W_m_s;
-  const Eigen::Vector3d swell_W = cfg_.swell_W_m_s;
   const double kw = 0.5 * P.water_density_kg_m3, ka = 0.5 * P.air_density_kg_m3;
-  const double cwx = kw * P.water_drag[0], cwy = kw * P.water_drag[1], cwz = kw * P.water_drag[2];
-  const double cax = ka * P.air_drag[0], cay = ka * P.air_drag[1], caz = ka * P.air_drag[2];
-  const double cl = kw * P.planing_lift;
-  const double sin_t0 = std::sin(P.planing_angle_rad);
-  const double v0 = P.water_linear_speed_m_s;
   const double a2 = a * a;
-  double sumV = 0.0;
-  Eigen::Vector3d sumS = Eigen::Vector3d::Zero();
-  Eigen::Vector3d Fw = Eigen::Vector3d::Zero(), Mw = Eigen::Vector3d::Zero();
-  Eigen::Vector3d Fa = Eigen::Vector3d::Zero(), Ma = Eigen::Vector3d::Zero();
-  Eigen::Vector3d Fl = Eigen::Vector3d::Zero(), Ml = Eigen::Vector3d::Zero();
-  double helix_V = 0.0;
-  double depth_sum = 0.0;
-  const bool any_shadow = n_obstacles_ > 0;
-  const std::uint8_t* faces = cubes.exposed_faces().data();
-  const double* infl = cubes.inflation().data();
-  const std::size_t helix = cubes.helix_cube();
-  for (std::size_t i = 0; i < n; ++i) {
-    double tab[WaterlineTable::kCols];
-    const double depth = w.zw[i] + w.eta[i];
-    depth_sum += depth;  // a NaN from the sea or the state shows up here
-    w.table.lookup(depth, tab);
-    const double cx = w.cx[i], cy = w.cy[i], cz = w.cz[i];
-    const unsigned fm = faces[i];
-    // Face exposure masks (1 = exposed).
-    const double e0 = (fm & 1u) ? 1.0 : 0.0, e1 = (fm & 2u) ? 1.0 : 0.0;
-    const double e2 = (fm & 4u) ? 1.0 : 0.0, e3 = (fm & 8u) ? 1.0 : 0.0;
-    const double e4 = (fm & 16u) ? 1.0 : 0.0, e5 = (fm & 32u) ? 1.0 : 0.0;
-    const double ws = infl[i];
-    const double V = tab[0] * ws;
-    sumV += V;
-    sumS.x() += (cx * tab[0] + tab[1]) * ws;
-    sumS.y() += (cy * tab[0] + tab[2]) * ws;
-    sumS.z() += (cz * tab[0] + tab[3]) * ws;
-    if (i == helix) helix_V = tab[0];
-    // Velocity of the cube centre in B.
-    const double vx = v_C_B.x() + om.y() * cz - om.z() * cy;
-    const double vy = v_C_B.y() + om.z() * cx - om.x() * cz;
-    const double vz = v_C_B.z() + om.x() * cy - om.y() * cx;
-    // Apparent water velocity (swell + sea orbital - cube), in B.
-    const double swx = w.svx[i] + swell_W.x(), swy = w.svy[i] + swell_W.y(),
-                 swz = w.svz[i] + swell_W.z();
-    const double ux = Rt(0, 0) * swx + Rt(0, 1) * swy + Rt(0, 2) * swz - vx;
-    const double uy = Rt(1, 0) * swx + Rt(1, 1) * swy + Rt(1, 2) * swz - vy;
-    const double uz = Rt(2, 0) * swx + Rt(2, 1) * swy + Rt(2, 2) * swz - vz;
-    // F_k = -1/2 rho C (A+ min(u,0)^2 - A- max(u,0)^2): the face the flow hits is pushed in.
-    // Water: u(|u| + v0) — quadratic, with a linear part below v0 (radiation damping).
-    auto face = [v0](double c, double u, double ap, double an) {
-      const double neg = std::min(u, 0.0), pos = std::max(u, 0.0);
-      return -c * (ap * neg * (neg - v0) - an * pos * (pos + v0));
-    };
-    auto air_face = [](double c, double u, double ap, double an) {
-      const double neg = std::min(u, 0.0), pos = std::max(u, 0.0);
-      return -c * (ap * neg * neg - an * pos * pos);
-    };
-    const double Ap0 = e0 * tab[4], An0 = e1 * tab[5];
-    const double Ap1 = e2 * tab[6], An1 = e3 * tab[7];
-    const double Ap2 = e4 * tab[8], An2 = e5 * tab[9];
-    const double fwx = face(cwx, ux, Ap0, An0);
-    const double fwy = face(cwy, uy, Ap1, An1);
-    const double fwz = face(cwz, uz, Ap2, An2);
-    // Planing lift on the wetted bottom face (+z_B): up (-z_B), ~ |u_t| * inflow.
-    const double ut = std::sqrt(ux * ux + uy * uy);
-    const double flz = -cl * Ap2 * ut * std::max(-uz + sin_t0 * ut, 0.0);
-    // Air: apparent wind (wind - cube), wind zeroed on shadowed faces.
-    double fax, fay, faz;
-    {
-      const double bx = -vx, by = -vy, bz = -vz;  // no-wind apparent velocity
-      const double Bp0 = e0 * (a2 - tab[4]), Bn0 = e1 * (a2 - tab[5]);
-      const double Bp1 = e2 * (a2 - tab[6]), Bn1 = e3 * (a2 - tab[7]);
-      const double Bp2 = e4 * (a2 - tab[8]), Bn2 = e5 * (a2 - tab[9]);
-      if (!any_shadow) {
-        fax = air_face(cax, wind_B.x() + bx, Bp0, Bn0);
-        fay = air_face(cay, wind_B.y() + by, Bp1, Bn1);
-        faz = air_face(caz, wind_B.z() + bz, Bp2, Bn2);
-      } else {
-        const unsigned sh = w.shadow[i];
-        auto one = [&](double c, double wk, double bk, double ap, double an, unsigned fp,
-                       unsigned fn) {
-          const double up = (sh & fp) ? bk : wk + bk;   // apparent at the + face
-          const double un = (sh & fn) ? bk : wk + bk;   // apparent at the - face
-          const double neg = std::min(up, 0.0), pos = std::max(un, 0.0);
-          return -c * (ap * neg * neg - an * pos * pos);
-        };
-        fax = one(cax, wind_B.x(), bx, Bp0, Bn0, 1u, 2u);
-        fay = one(cay, wind_B.y(), by, Bp1, Bn1, 4u, 8u);
-        faz = one(caz, wind_B.z(), bz, Bp2, Bn2, 16u, 32u);
-      }
-    }
-    Fw.x() += fwx; Fw.y() += fwy; Fw.z() += fwz;
-    Mw.x() += cy * fwz - cz * fwy;
-    Mw.y() += cz * fwx - cx * fwz;
-    Mw.z() += cx * fwy - cy * fwx;
-    Fl.z() += flz;
-    Ml.x() += cy * flz;
-    Ml.y() -= cx * flz;
-    Fa.x() += fax; Fa.y() += fay; Fa.z() += faz;
-    Ma.x() += cy * faz - cz * fay;
-    Ma.y() += cz * fax - cx * faz;
-    Ma.z() += cx * fay - cy * fax;
+  KernelIn in{};
+  in.n = n;
+  in.cx = w.cx.data(); in.cy = w.cy.data(); in.cz = w.cz.data(); in.zw = w.zw.data();
+  in.eta = w.eta.data(); in.svx = w.svx.data(); in.svy = w.svy.data(); in.svz = w.svz.data();
+  in.infl = cubes.inflation().data();
+  for (int f = 0; f < 6; ++f) {
+    in.e[f] = w.exposed[f].data();
+    in.won[f] = w.wind_on[f].data();
   }
+  in.tab = w.table.data();
+  in.h_max = w.table.h_max();
+  in.inv_dh = w.table.inv_dh();
+  in.K = w.table.intervals();
+  in.kk = static_cast<double>(in.K);
+  in.vCx = v_C_B.x(); in.vCy = v_C_B.y(); in.vCz = v_C_B.z();
+  in.omx = om.x(); in.omy = om.y(); in.omz = om.z();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) in.rt[3 * r + c] = Rt(r, c);
+  in.swlx = cfg_.swell_W_m_s.x(); in.swly = cfg_.swell_W_m_s.y(); in.swlz = cfg_.swell_W_m_s.z();
+  in.windx = wind_B.x(); in.windy = wind_B.y(); in.windz = wind_B.z();
+  in.cwx = kw * P.water_drag[0]; in.cwy = kw * P.water_drag[1]; in.cwz = kw * P.water_drag[2];
+  in.cax = ka * P.air_drag[0]; in.cay = ka * P.air_drag[1]; in.caz = ka * P.air_drag[2];
+  in.cl = kw * P.planing_lift;
+  in.sin_t0 = std::sin(P.planing_angle_rad);
+  in.v0 = P.water_linear_speed_m_s;
+  in.a2 = a2;
+  KernelOut k;
+  cube_forces(in, k);
+  const double sumV = k.sumV;
+  const Eigen::Vector3d sumS(k.sSx, k.sSy, k.sSz);
+  const Eigen::Vector3d Fw(k.Fwx, k.Fwy, k.Fwz), Mw(k.Mwx, k.Mwy, k.Mwz);
+  const Eigen::Vector3d Fl(0.0, 0.0, k.Flz), Ml(k.Mlx, k.Mly, 0.0);
+  const Eigen::Vector3d Fa(k.Fax, k.Fay, k.Faz), Ma(k.Max, k.May, k.Maz);
+  const double depth_sum = k.depth_sum;
+  const std::size_t helix = cubes.helix_cube();
+  double helix_tab[WaterlineTable::kCols];
+  w.table.lookup(w.zw[helix] + w.eta[helix], helix_tab);
+  const double helix_V = helix_tab[0];
 
   ForceBreakdown& b = out.breakdown;
   const double g = P.gravity_m_s2;
@@ -347,6 +484,8 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   b.submerged_volume_m3 = sumV;
   b.helix_submerged = helix_frac;
   b.shadowed_faces = shadowed;
+  b.sea_patch_outside = patch_outside;
+  b.sea_from_patch = w.patch != nullptr;
   b.total.F_B = b.weight.F_B + b.buoyancy.F_B + b.air.F_B + b.water.F_B + b.lift.F_B +
                 b.propeller.F_B;
   b.total.M_B = b.buoyancy.M_B + b.air.M_B + b.water.M_B + b.lift.M_B + b.propeller.M_B;

@@ -1,7 +1,7 @@
 // Boat-model step time against cube count (the paper's figure 2, measured): one core, 1 ms
 // steps of BoatModel::step() with the default Brio 620 config re-voxelised to N cubes, on a
 // flat sea and on a 16-component Gerstner sea (Hs 1 m). Counters: ns per cube, heap
-// allocations per step (must be 0). Targets: 549 cubes <= 20 us, 20,000 <= 500 us.
+// allocations per step (must be 0), whether the SeaPatch sampled the sea. Targets: 549 cubes <= 20 us, 20,000 <= 500 us.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -29,8 +29,11 @@ BoatConfig config_with(std::int64_t cubes) {
   return load_boat_string(y, path);
 }
 
-void run(benchmark::State& st, const Sea& sea) {
-  BoatModel b(config_with(st.range(0)), sea);
+void run(benchmark::State& st, const Sea& sea,
+         BoatConfig::SeaSampling sampling = BoatConfig::SeaSampling::kAuto) {
+  BoatConfig cfg = config_with(st.range(0));
+  cfg.sea_sampling = sampling;
+  BoatModel b(std::move(cfg), sea);
   for (int i = 0; i < 200; ++i) b.step({0.6, 0.1}, kNsPerMs);  // warm up, under way
   wavecue::test::AllocationCounter alloc;
   std::int64_t n = 0;
@@ -41,6 +44,7 @@ void run(benchmark::State& st, const Sea& sea) {
   }
   const auto cubes = static_cast<double>(b.config().hull.size());
   st.counters["cubes"] = cubes;
+  st.counters["sea_patch"] = b.state().forces.sea_from_patch ? 1.0 : 0.0;
   st.counters["allocs_per_step"] =
       static_cast<double>(alloc.allocations()) / static_cast<double>(std::max<std::int64_t>(n, 1));
   st.counters["ns_per_cube"] = benchmark::Counter(
@@ -51,19 +55,26 @@ void BM_StepFlat(benchmark::State& st) {
   static FlatSea sea;
   run(st, sea);
 }
-void BM_StepGerstner16(benchmark::State& st) {
+const GerstnerSea& gerstner16() {
   static const GerstnerSea sea = [] {
     SeaState s;
     s.hs_m = 1.0;
     s.components = 16;
     return GerstnerSea::from_state(s);
   }();
-  run(st, sea);
+  return sea;
+}
+// Default sampling (kAuto: the SeaPatch once it has at most half as many nodes as cubes).
+void BM_StepGerstner16(benchmark::State& st) { run(st, gerstner16()); }
+// The wave sum at every cube (the cost the patch saves).
+void BM_StepGerstner16Direct(benchmark::State& st) {
+  run(st, gerstner16(), BoatConfig::SeaSampling::kDirect);
 }
 
 #define CUBES ->Arg(100)->Arg(300)->Arg(549)->Arg(1000)->Arg(4000)->Arg(20000)->Arg(100000)
 BENCHMARK(BM_StepFlat) CUBES ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepGerstner16) CUBES ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepGerstner16Direct) CUBES ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
