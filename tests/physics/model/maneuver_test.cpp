@@ -53,6 +53,26 @@ TEST(Maneuvers, BrakeStopsAndTurnCloses) {
   EXPECT_GT(t.figure("roll_deg"), 0.0);  // a RIB banks into a starboard turn (starboard down)
 }
 
+// The speed autopilot holds 20 kn (was 18.9 kn while the engine was bistable at mid throttle).
+TEST(Maneuvers, CruiseHolds20Knots) {
+  const auto r = run_named("cruise-20");
+  EXPECT_NEAR(r.figure("mean_speed_kn"), 20.0, 0.5);
+  EXPECT_GT(r.figure("throttle"), 0.0);
+  EXPECT_LT(r.figure("throttle"), 1.0);
+}
+
+// The paper's section 4.2 circuit: finishes (stopped inside the lines), every one of the 40
+// buoys passed abreast, none hit (closer than 1.5 m when abreast).
+TEST(Maneuvers, BuoyCircuitCompletesWithoutCollision) {
+  const auto r = run_named("buoy-circuit");
+  ASSERT_TRUE(r.completed) << r.note;
+  EXPECT_EQ(r.figure("buoys_passed"), 40.0);
+  EXPECT_EQ(r.figure("collisions"), 0.0);
+  EXPECT_LT(r.figure("duration_s"), 400.0);
+  EXPECT_GT(r.figure("max_roll_deg"), 0.0);
+  EXPECT_TRUE(std::isfinite(r.figure("max_pitch_deg")));
+}
+
 TEST(Maneuvers, UnknownNameRefused) {
   FlatSea sea;
   BoatModel b(testing::brio(), sea);
