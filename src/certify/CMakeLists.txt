@@ -1,4 +1,4 @@
-# Certification battery (whole chain available in main: cueing -> kinematics -> safety).
+# Certification battery (whole chain: physics -> cueing -> kinematics -> safety).
 wavecue_library(certify SOURCES certify.cpp
-  DEPS wavecue::safety wavecue::cueing wavecue::kinematics wavecue::config wavecue::core
+  DEPS wavecue::safety wavecue::cueing wavecue::kinematics wavecue::physics wavecue::config wavecue::core
        nlohmann_json::nlohmann_json)

@@ -20,6 +20,9 @@
 #include "wavecue/cueing/manoeuvres.hpp"
 #include "wavecue/cueing/washout.hpp"
 #include "wavecue/kinematics/stewart.hpp"
+#include "wavecue/physics/boat.hpp"
+#include "wavecue/physics/maneuver.hpp"
+#include "wavecue/physics/sea.hpp"
 #include "wavecue/safety/monitor.hpp"
 #include "wavecue/safety/safety_config.hpp"
 #include "wavecue/safety/safety_layer.hpp"
@@ -50,7 +53,19 @@ struct Scenario {
   double engage_at_s = 0, park_at_s = -1, cue_delay_s = 0;
   std::vector<FaultSpec> faults;
   std::string expect_fault, expect_state;
+  // physics input
+  std::string boat_file, sea_file, helm_program, helm_manoeuvre;
+  int sea_state = -1;
+  bool wind_given = false;
+  double wind_m_s = 0, wind_toward_deg = 0;
+  double helm_start_s = 0, bang_period_s = 4, bang_throttle = 1;
+  std::vector<std::array<double, 3>> helm_table;  // t_s, throttle, rudder_rad (held)
 };
+
+// Settle time at zero helm that run_maneuver() spends before its recorded part starts
+// (src/physics/model/maneuver.cpp: settle_float). The replay is checked against the recorded
+// trajectory, so a wrong value here is caught (replay_error_m in the report).
+double settle_s_of(const std::string& m) { return m == "accel-0-25" ? 20.0 : 5.0; }
 
 const char* const kDof[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
@@ -73,7 +88,38 @@ Scenario load_scenario(const std::string& path) {
   s.park_at_s = root.number_or("park_at_s", -1.0, -1.0, 3600);
   s.cue_delay_s = root.number_or("cue_delay_s", 4.0, 0.0, 3600);  // engage ramp first
   const Node in = root.child("input");
-  s.kind = in.choice("kind", {"manoeuvre", "hostile", "sine", "steps", "corpus"});
+  s.kind = in.choice("kind", {"manoeuvre", "hostile", "sine", "steps", "corpus", "physics"});
+  if (s.kind == "physics") {
+    s.boat_file = in.text_or("boat", "config/boat/brio620.yaml");
+    if (in.has("sea_state")) {
+      s.sea_state = static_cast<int>(in.integer("sea_state", 0, 6));
+      s.sea_file = s.sea_state == 0 ? "config/sea/calm.yaml"
+                                    : "config/sea/state" + std::to_string(s.sea_state) + ".yaml";
+    } else {
+      s.sea_file = in.text_or("sea", "config/sea/calm.yaml");
+    }
+    if (in.has("wind_m_s")) {
+      s.wind_given = true;
+      s.wind_m_s = in.number("wind_m_s", 0.0, 60.0);
+      s.wind_toward_deg = in.number_or("wind_toward_deg", 0.0, -360.0, 360.0);
+    }
+    const Node h = in.child("helm");
+    s.helm_program = h.choice("program", {"manoeuvre", "table", "bang_bang"});
+    if (s.helm_program == "manoeuvre") {
+      s.helm_manoeuvre = h.choice("manoeuvre", {"accel-0-25", "brake-25-0", "cruise-20", "turn-15", "buoy-circuit"});
+      s.helm_start_s = h.number_or("start_s", 0.0, 0.0, 3600.0);
+    } else if (s.helm_program == "table") {
+      for (const Node& r : h.items("rows", 1, 10000)) {
+        const double t = r.number("t_s", 0.0, 3600.0);
+        if (!s.helm_table.empty() && t <= s.helm_table.back()[0]) r.fail("t_s", "times must increase");
+        s.helm_table.push_back({t, r.number("throttle", -1.0, 1.0),
+                                deg_to_rad(r.number("rudder_deg", -90.0, 90.0))});
+      }
+    } else {
+      s.bang_period_s = h.number("period_s", 0.01, 600.0);
+      s.bang_throttle = h.number_or("throttle", 1.0, -1.0, 1.0);
+    }
+  }
   if (s.kind == "manoeuvre") s.manoeuvre = in.text("manoeuvre");
   if (s.kind == "hostile") s.seed = static_cast<std::uint64_t>(in.integer("seed", 0, 1'000'000'000));
   if (s.kind == "sine") {
@@ -88,7 +134,7 @@ Scenario load_scenario(const std::string& path) {
   if (root.has("faults")) {
     for (const Node& f : root.items("faults", 0, 100)) {
       FaultSpec fs_;
-      fs_.kind = f.choice("kind", {"stale", "overrun", "estop", "feedback_lost", "drive_fault", "nan"});
+      fs_.kind = f.choice("kind", {"stale", "overrun", "estop", "feedback_lost", "drive_fault", "nan", "helm_nan"});
       fs_.from_s = f.number("from_s", 0, 3600);
       fs_.to_s = f.number_or("to_s", fs_.from_s + 0.001, 0, 3600);
       fs_.leg = static_cast<int>(f.integer_or("leg", 0, 0, 5));
@@ -118,6 +164,102 @@ std::string fmt(double v, int prec = 4) {
   return b;
 }
 
+// Resolves a config path given relative to the source tree when it is not found as given.
+std::string resolve(const std::string& f) {
+  if (fs::exists(f)) return f;
+  const std::string alt = physics::source_dir() + "/" + f;
+  return fs::exists(alt) ? alt : f;
+}
+
+// The `physics` input: the boat model at 1 ms on its sea, driven by a helm program, its
+// MotionCue at the head going to the washout. Built (allocating) before the cycle loop.
+struct PhysicsDriver {
+  std::shared_ptr<physics::Sea> sea;
+  std::unique_ptr<physics::BoatModel> boat;
+  std::vector<physics::Helm> replay;  // manoeuvre program: the autopilot's helm, one per ms
+  double max_rudder = 0;
+  double replay_error_m = -1;
+  std::uint64_t refused = 0;
+  double peak_speed_kn = 0, peak_roll_deg = 0, peak_pitch_deg = 0;
+
+  explicit PhysicsDriver(const Scenario& sc) {
+    sea = physics::load_sea_file(resolve(sc.sea_file));
+    physics::BoatConfig cfg = physics::load_boat_file(resolve(sc.boat_file));
+    Eigen::Vector3d wind = sea->wind_W();
+    if (sc.wind_given) {
+      const double a = deg_to_rad(sc.wind_toward_deg);
+      wind = Eigen::Vector3d(sc.wind_m_s * std::cos(a), sc.wind_m_s * std::sin(a), 0.0);
+    }
+    cfg.wind_W_m_s = wind;
+    cfg.swell_W_m_s = sea->current_W();
+    max_rudder = cfg.engine.max_rudder_rad;
+    if (sc.helm_program == "manoeuvre") {
+      // The library's autopilot, run once with its helm recorded every step; the certified run
+      // replays that helm on a fresh model (deterministic: same config, sea and dt).
+      physics::BoatModel pre(cfg, *sea);
+      physics::ManeuverOptions opt;
+      opt.record_period_s = 0.001;
+      const auto r = physics::run_maneuver(sc.helm_manoeuvre, pre, opt);
+      rec = r.samples;
+      for (std::size_t i = 1; i < rec.size(); ++i)
+        replay.push_back({rec[i].throttle, deg_to_rad(rec[i].rudder_deg)});
+    }
+    boat = std::make_unique<physics::BoatModel>(std::move(cfg), *sea);
+    boat->reset();
+    // Pre-roll (no cueing): settle at neutral, then the program up to start_s.
+    const double settle = sc.helm_program == "manoeuvre" ? settle_s_of(sc.helm_manoeuvre) : 5.0;
+    const double end = to_seconds(boat->state().t) + settle;  // same test as maneuver.cpp
+    while (to_seconds(boat->state().t) < end) step_boat({0.0, 0.0});
+    const auto pre_steps = static_cast<std::int64_t>(std::llround(sc.helm_start_s / 1e-3));
+    for (std::int64_t i = 0; i < pre_steps; ++i) advance(sc, false);
+  }
+
+  physics::Helm helm_at(const Scenario& sc, std::int64_t step_index) const noexcept {
+    const double tp = static_cast<double>(step_index) * 1e-3;
+    if (sc.helm_program == "manoeuvre") {
+      const auto i = static_cast<std::size_t>(step_index);
+      return i < replay.size() ? replay[i] : physics::Helm{0.0, 0.0};
+    }
+    if (sc.helm_program == "table") {
+      physics::Helm h{sc.helm_table[0][1], sc.helm_table[0][2]};
+      for (const auto& r : sc.helm_table)
+        if (tp >= r[0]) h = {r[1], r[2]};
+      return h;
+    }
+    const auto half = static_cast<std::int64_t>(std::floor(tp / sc.bang_period_s));
+    return {sc.bang_throttle, (half % 2 == 0 ? 1.0 : -1.0) * max_rudder};
+  }
+
+  bool step_boat(const physics::Helm& h) noexcept {
+    const bool ok = boat->step(h, kNsPerMs).ok();
+    refused += ok ? 0 : 1;
+    return ok;
+  }
+
+  // One 1 ms step of the program; `nan_helm` injects a NaN helm (the model must refuse it).
+  // Returns false if the model refused the step (state kept, no new cue).
+  bool advance(const Scenario& sc, bool nan_helm) noexcept {
+    physics::Helm h = helm_at(sc, k_);
+    if (nan_helm) h.throttle = std::numeric_limits<double>::quiet_NaN();
+    const bool ok = step_boat(h);
+    ++k_;  // the program's clock runs on: a refused step is lost, not delayed
+    if (!ok) return false;
+    const auto& st = boat->state();
+    peak_speed_kn = std::max(peak_speed_kn, st.speed_m_s() / kKnot_m_s);
+    peak_roll_deg = std::max(peak_roll_deg, std::fabs(rad_to_deg(st.roll_rad())));
+    peak_pitch_deg = std::max(peak_pitch_deg, std::fabs(rad_to_deg(st.pitch_rad())));
+    if (!replay.empty() && k_ < static_cast<std::int64_t>(rec.size())) {
+      const auto& r = rec[static_cast<std::size_t>(k_)];
+      const double e = std::hypot(st.p_WB.x() - r.x_m, st.p_WB.y() - r.y_m);
+      replay_error_m = std::max(replay_error_m, e);
+    }
+    return true;
+  }
+
+  std::vector<physics::ManeuverSample> rec;
+  std::int64_t k_ = 0;  // program steps taken
+};
+
 ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
                        const kinematics::Stewart& kin, const SafetyConfig& cfg,
                        const cueing::CueingConfig& ccfg, const std::string& report_dir) {
@@ -134,6 +276,13 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
 
   cueing::Manoeuvre man;
   if (sc.kind == "manoeuvre") man = cueing::make_manoeuvre(sc.manoeuvre, T);
+  std::unique_ptr<PhysicsDriver> phys;
+  if (sc.kind == "physics") {
+    if (cfg.period_ns % kNsPerMs != 0)
+      throw std::runtime_error(sc.file + ": physics input needs a cycle period that is a multiple of 1 ms");
+    phys = std::make_unique<PhysicsDriver>(sc);
+  }
+  const std::int64_t substeps = std::max<std::int64_t>(1, cfg.period_ns / kNsPerMs);
   Hostile hostile(sc.seed);
   std::vector<unsigned char> corpus;
   if (sc.kind == "corpus") {
@@ -147,7 +296,8 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
   if (!csv) throw std::runtime_error("cannot write " + res.csv);
   std::fprintf(csv, "t_s,state,drive,span_start,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"
                     "l0_m,l1_m,l2_m,l3_m,l4_m,l5_m,cue_x_m,cue_y_m,cue_z_m,cue_roll_rad,"
-                    "cue_pitch_rad,cue_yaw_rad,faults\n");
+                    "cue_pitch_rad,cue_yaw_rad,faults,boat_speed_kn,boat_roll_deg,boat_pitch_deg,"
+                    "throttle,rudder_deg,physics_ok\n");
 
   SafetyInput in{};
   in.now = 0;
@@ -164,10 +314,23 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
     in.now = static_cast<time_ns>(k) * cfg.period_ns + kNsPerS;
     // Cue.
     bool bump = true;
+    bool phys_ok = true;
     if (sc.kind == "manoeuvre") {
       const std::int64_t k0 = std::max<std::int64_t>(0, k - static_cast<std::int64_t>(sc.cue_delay_s / T));
       const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(k0), man.cues.size() - 1);
       in.cue = washout.step(man.cues[i]);
+    } else if (sc.kind == "physics") {
+      if (t < sc.cue_delay_s) {
+        in.cue = washout.step(phys->boat->state().cue);  // boat held during the engage ramp
+      } else {
+        bool ok = true;
+        for (std::int64_t i = 0; i < substeps; ++i) ok = phys->advance(sc, active(sc, "helm_nan", t)) && ok;
+        // A refused step (NaN, blow-up) is no new cue: the last one stays, the sequence number
+        // does not move, and the safety layer's stale-input watchdog sees it.
+        phys_ok = ok;
+        if (ok) in.cue = washout.step(phys->boat->state().cue);
+        else bump = false;
+      }
     } else if (sc.kind == "hostile") {
       bump = hostile.cue(in, k);
     } else if (sc.kind == "sine") {
@@ -213,7 +376,15 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
     for (double v : o.pose.as_array()) std::fprintf(csv, ",%.17g", v);
     for (double v : o.legs_m) std::fprintf(csv, ",%.17g", v);
     for (double v : in.cue.as_array()) std::fprintf(csv, ",%.9g", v);
-    std::fprintf(csv, ",%u\n", o.latched_faults);
+    std::fprintf(csv, ",%u", o.latched_faults);
+    if (phys) {
+      const auto& b = phys->boat->state();
+      std::fprintf(csv, ",%.4f,%.4f,%.4f,%.4f,%.3f,%d\n", b.speed_m_s() / kKnot_m_s,
+                   rad_to_deg(b.roll_rad()), rad_to_deg(b.pitch_rad()), b.helm.throttle,
+                   rad_to_deg(b.helm.rudder_rad), phys_ok ? 1 : 0);
+    } else {
+      std::fprintf(csv, ",0,0,0,0,0,1\n");
+    }
   }
   std::fclose(csv);
 
@@ -223,6 +394,16 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
   if (res.violations) res.first_violation = std::string(mon.first_violation()) + " at cycle " +
                                             std::to_string(mon.first_violation_cycle());
   res.final_state = to_string(layer.state());
+  res.input_kind = sc.kind;
+  if (phys) {
+    res.physics_refused = phys->refused;
+    res.replay_error_m = phys->replay_error_m;
+    res.boat_peak_speed_kn = phys->peak_speed_kn;
+    res.boat_peak_roll_deg = phys->peak_roll_deg;
+    res.boat_peak_pitch_deg = phys->peak_pitch_deg;
+    res.physics_desc = sc.sea_file + ", wind " + fmt(sc.wind_given ? sc.wind_m_s : phys->boat->config().wind_W_m_s.norm(), 3) +
+                       " m/s, helm " + (sc.helm_program == "manoeuvre" ? sc.helm_manoeuvre : sc.helm_program);
+  }
   for (int f = 0; f < kFaultCount; ++f)
     if (seen & (1u << f)) res.faults_seen += std::string(res.faults_seen.empty() ? "" : " ") + to_string(static_cast<Fault>(f));
   // Limits table.
@@ -313,6 +494,12 @@ std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const 
     s["expectation"] = r.expectation;
     s["expectation_met"] = r.expectation_met;
     s["pass"] = r.pass;
+    s["input"] = r.input_kind;
+    if (r.input_kind == "physics") {
+      s["physics"] = {{"setup", r.physics_desc}, {"refused_steps", r.physics_refused},
+                      {"replay_error_m", r.replay_error_m}, {"boat_peak_speed_kn", r.boat_peak_speed_kn},
+                      {"boat_peak_roll_deg", r.boat_peak_roll_deg}, {"boat_peak_pitch_deg", r.boat_peak_pitch_deg}};
+    }
     for (const auto& row : r.rows)
       s["limits"].push_back({{"quantity", row.quantity}, {"unit", row.unit}, {"limit", row.limit},
                              {"peak", row.peak}, {"margin", row.margin}, {"pass", row.pass}});
@@ -323,7 +510,8 @@ std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const 
   std::ofstream(report_dir + "/summary.json") << j.dump(2) << "\n";
   std::ofstream md(report_dir + "/report.md");
   md << "# wavecue certification report\n\n"
-     << "Chain: synthetic boat motion → classical washout (" << cueing_file << ") → Stewart "
+     << "Chain: boat motion (the physics boat model at 1 kHz for `physics` scenarios, a synthetic "
+        "motion for `manoeuvre` ones; adversarial cues go straight to the safety layer) → classical washout (" << cueing_file << ") → Stewart "
         "kinematics (" << platform_file << ") → safety layer (" << safety_file
      << "), ideal drives answering with the command of " << cfg.feedback_delay_cycles
      << " cycles ago. Every cycle's setpoints are in the CSV beside this file; the figures are "
@@ -341,6 +529,12 @@ std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const 
   for (const auto& r : out) {
     md << "\n## " << r.name << "\n\n" << r.description << " (`" << r.file << "`, CSV `"
        << fs::path(r.csv).filename().string() << "`, plot `" << r.name << ".png`)\n\n";
+    if (r.input_kind == "physics")
+      md << "Physics: " << r.physics_desc << "; boat peaks: speed " << fmt(r.boat_peak_speed_kn, 3)
+         << " kn, |roll| " << fmt(r.boat_peak_roll_deg, 3) << " deg, |pitch| " << fmt(r.boat_peak_pitch_deg, 3)
+         << " deg; refused steps " << r.physics_refused
+         << (r.replay_error_m >= 0 ? "; autopilot replay deviation " + fmt(r.replay_error_m, 2) + " m" : std::string())
+         << "\n\n";
     if (r.violations) md << "Monitor violations: " << r.violations << ", first: " << r.first_violation << "\n\n";
     md << "| limit | unit | limit | largest reached | margin | |\n|---|---|---|---|---|---|\n";
     for (const auto& row : r.rows)

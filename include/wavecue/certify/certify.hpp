@@ -15,9 +15,18 @@
 //   corpus     a libFuzzer input file (tests/fuzz/safety_fuzz.cpp format) replayed
 // Faults (`faults:` list): stale, overrun, estop, feedback_lost, drive_fault, nan, each over a
 // time window; `expect:` optionally names the fault that must latch and the final state.
-// The physics model (physics → cueing) is not in main yet: scenarios that need it are not in
-// the battery (docs/safety.md says which).
+//   physics    the boat model (config/boat/*.yaml) on a sea (config/sea/*.yaml or sea_state
+//              0..6, 0 = calm) with wind, stepped at 1 ms, driven by a helm program:
+//                manoeuvre  one of the library's autopilots (accel-0-25, brake-25-0, cruise-20,
+//                           turn-15, buoy-circuit), run once with its helm recorded each step
+//                           and replayed on a fresh model (start_s skips into the program)
+//                table      rows {t_s, throttle, rudder_deg}, each held until the next
+//                bang_bang  throttle (default 1) with the rudder switching +-full every period_s
+//              Its MotionCue goes through the washout. A step the model refuses (NaN helm,
+//              non-finite state, blow-up) gives no new cue: the sequence number stays, so the
+//              safety layer sees stale input, never a NaN cue. Fault `helm_nan` injects that.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -43,6 +52,12 @@ struct ScenarioResult {
   bool expectation_met = true;
   std::string expectation;
   bool pass = true;
+  std::string input_kind;          // manoeuvre, physics, hostile, ...
+  // physics input only
+  std::string physics_desc;        // sea file, wind, helm program
+  std::uint64_t physics_refused = 0;  // boat steps refused (NaN/blow-up): fed as stale input
+  double replay_error_m = -1;      // largest |replayed - autopilot| position (manoeuvre helm)
+  double boat_peak_speed_kn = 0, boat_peak_roll_deg = 0, boat_peak_pitch_deg = 0;
 };
 
 /// Runs every *.yaml in `scenarios_dir` (sorted), writes the report into `report_dir`.
