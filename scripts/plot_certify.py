@@ -158,7 +158,7 @@ def plot(report, docs):
         fig.tight_layout()
         out = os.path.join(report, s["name"] + ".png")
         fig.savefig(out, dpi=80)
-        if docs and s["name"] in ("turn", "steps_corners", "estop_in_turn", "hostile_seed1"):
+        if docs and s["name"] in ("turn", "steps_corners", "estop_in_turn", "hostile_seed1", "phys_turn", "phys_sea_state5"):
             fig.savefig(os.path.join(docs, "safety_certify_%s.png" % s["name"]), dpi=70)
         plt.close(fig)
     print("plots written to", report)

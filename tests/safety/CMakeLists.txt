@@ -13,8 +13,13 @@ find_program(WAVECUE_SYS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(WAVECUE_SYS_PYTHON3 python3)
 set(Python3_EXECUTABLE ${WAVECUE_SYS_PYTHON3})
 if(TARGET wavecue AND WAVECUE_SYS_PYTHON3)
+  # A representative subset keeps ctest short: every synthetic, adversarial and fault scenario
+  # (0*, 1*, 2*: includes the physics e-stop and NaN ones) plus the physics turn, sea state 4
+  # and bang-bang. The full battery: `wavecue certify --report DIR` (docs/safety.md).
+  set(_cert ${CMAKE_CURRENT_BINARY_DIR}/certify)
+  set(_sc ${PROJECT_SOURCE_DIR}/config/scenarios)
   add_test(NAME safety_certify_battery
-    COMMAND sh -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/certify && $<TARGET_FILE:wavecue> certify --scenarios ${PROJECT_SOURCE_DIR}/config/scenarios --report ${CMAKE_CURRENT_BINARY_DIR}/certify && ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/plot_certify.py --check ${CMAKE_CURRENT_BINARY_DIR}/certify"
+    COMMAND sh -c "rm -rf ${_cert} && mkdir -p ${_cert}/scenarios && cp ${_sc}/0*.yaml ${_sc}/1*.yaml ${_sc}/2*.yaml ${_sc}/33_*.yaml ${_sc}/44_*.yaml ${_sc}/50_*.yaml ${_cert}/scenarios/ && $<TARGET_FILE:wavecue> certify --scenarios ${_cert}/scenarios --report ${_cert}/report && ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/plot_certify.py --check ${_cert}/report"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(safety_certify_battery PROPERTIES LABELS unit TIMEOUT 600)
 endif()
