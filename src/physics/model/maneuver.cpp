@@ -251,28 +251,38 @@ void run_circuit(Runner& R) {
     for (int k = 0; k < 20; ++k) buoys.emplace_back(30.0 * k, line == 0 ? -10.0 : 10.0);
   for (const auto& b : buoys) R.res.buoys.emplace_back(b.x(), b.y());
   std::vector<Waypoint> wps;
+  // The turns follow circles of 35 m radius (full-rudder diameter at 15 kn is ~54 m, so the
+  // line-of-sight helmsman can hold them); every crossing of a line is at a gap (x = 15 mod 30).
   // Leg 1 north up the middle: accelerate, cruise 25 kn.
   wps.push_back({100.0, 0.0, 25.0});
   wps.push_back({560.0, 0.0, 25.0});
-  // 180 deg turn round the north end (outside the lines), slowing to 15 kn.
+  // 180 deg turn to starboard round the north end (centre (600, 35)), slowing to 15 kn.
   wps.push_back({600.0, 0.0, 15.0});
-  wps.push_back({625.0, 25.0, 15.0});
-  wps.push_back({600.0, 45.0, 15.0});
-  wps.push_back({570.0, 30.0, 15.0});
-  // Leg 2 south: zig-zag across the lines every 60 m (through the gaps between buoys).
+  wps.push_back({625.0, 10.0, 15.0});
+  wps.push_back({635.0, 35.0, 15.0});
+  wps.push_back({625.0, 60.0, 15.0});
+  wps.push_back({600.0, 70.0, 15.0});
+  // Leg 2 south: zig-zag across both lines every 60 m, from y = +20 to -20 and back: the
+  // lines y = +-10 are crossed at x0 - 15 and x0 - 45, between two buoys.
   bool east = true;
-  for (double x = 555.0; x > 30.0; x -= 60.0) {
+  for (double x = 570.0; x > 0.0; x -= 60.0) {
     wps.push_back({x, east ? 20.0 : -20.0, 15.0});
     east = !east;
   }
-  // 180 deg turn round the south end.
-  wps.push_back({-30.0, -25.0, 15.0});
+  // 180 deg turn to port round the south end (centre (-55, -35)), ending north on y = 0.
+  wps.push_back({-20.0, -60.0, 15.0});
+  wps.push_back({-55.0, -70.0, 15.0});
+  wps.push_back({-80.0, -60.0, 15.0});
+  wps.push_back({-90.0, -35.0, 15.0});
+  wps.push_back({-80.0, -10.0, 15.0});
   wps.push_back({-55.0, 0.0, 15.0});
-  wps.push_back({-30.0, 0.0, 15.0});
-  // Leg 3 north inside the lines: accelerate, cruise, brake to a stop at x ~ 450.
+  wps.push_back({-20.0, 0.0, 20.0});
+  // Leg 3 north inside the lines: accelerate, cruise, then full reverse from 40 m before
+  // the last point (x = 450) to a stop. The last point is approached at 20 kn: asking the
+  // speed autopilot for 0 kn there stopped the boat 100 m short (the old "never finishes").
   wps.push_back({150.0, 0.0, 28.0});
   wps.push_back({330.0, 0.0, 20.0});
-  wps.push_back({450.0, 0.0, 0.0});
+  wps.push_back({450.0, 0.0, 20.0});
 
   // Start south of the lines, at rest, heading north.
   InitialState s0 = R.boat.config().initial;
@@ -297,7 +307,9 @@ void run_circuit(Runner& R) {
     const bool last = wi + 1 == wps.size();
     Helm h;
     if (last && d.norm() < 40.0) {
-      h = {speed_kn(R.s()) > 1.0 ? -1.0 : 0.0, R.pilot.rudder_for_heading(R.s(), psi)};
+      // Braking: full reverse while still making way ahead, rudder straight (steering by
+      // line of sight while the boat slows and backs swung it round at full rudder).
+      h = {surge_kn(R.s()) > 1.0 ? -1.0 : 0.0, 0.0};
     } else {
       h = R.hold(w.v_kn, psi);
     }
