@@ -12,7 +12,8 @@ for line in open(sys.argv[1]):
     series.setdefault(name.split("/")[0], []).append((float(cubes), float(us)))
 fig, ax = plt.subplots(figsize=(7, 5))
 for k, v in series.items():
-    ax.loglog([c for c, _ in v], [u for _, u in v], "o-", label=k)
+    ax.loglog([c for c, _ in v], [u for _, u in v], "o--" if "before" in k else "o-", label=k,
+              alpha=0.5 if "before" in k else 1.0)
 ax.axhline(1000, color="r", ls="--", label="1 kHz budget (1 ms)")
 ax.axhline(500, color="orange", ls=":", label="target 20,000 cubes (500 us)")
 ax.plot([549], [20], "k*", ms=12, label="target 549 cubes (20 us)")

@@ -8,6 +8,6 @@ wavecue_library(physics
   DEPS wavecue::sea wavecue::hull wavecue::config Eigen3::Eigen)
 target_compile_definitions(wavecue_physics PRIVATE WAVECUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The per-cube kernels (boat_model.cpp) are written for the loop vectoriser: -O3 (GCC 12's -O2
-# only runs the "very cheap" cost model) and -fopenmp-simd for their `omp simd reduction`
-# pragmas (no OpenMP runtime, no threads); AVX2/baseline clones come from target_clones.
-set_source_files_properties(boat_model.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fopenmp-simd")
+# only runs the "very cheap" cost model); -fno-math-errno lets sqrt vectorise (errno is never
+# read); AVX2/baseline clones come from target_clones.
+set_source_files_properties(boat_model.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")

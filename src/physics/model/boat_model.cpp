@@ -114,14 +114,19 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
   const double wx = in.windx, wy = in.windy, wz = in.windz;
   const double cwx = in.cwx, cwy = in.cwy, cwz = in.cwz, cax = in.cax, cay = in.cay, caz = in.caz;
   const double cl = in.cl, sin_t0 = in.sin_t0, v0 = in.v0, a2 = in.a2;
-  double sumV = 0, sSx = 0, sSy = 0, sSz = 0, depth_sum = 0;
-  double Fwx = 0, Fwy = 0, Fwz = 0, Mwx = 0, Mwy = 0, Mwz = 0, Flz = 0, Mlx = 0, Mly = 0;
-  double Fax = 0, Fay = 0, Faz = 0, Max = 0, May = 0, Maz = 0;
+  constexpr int kQ = 19;  // per-cube quantities summed (volume, moment, forces, moments)
+  double acc[kQ] = {};
+  double depth_sum = 0.0;
   const std::size_t n = in.n;
-#pragma omp simd reduction(+ : sumV, sSx, sSy, sSz, depth_sum, Fwx, Fwy, Fwz, Mwx, Mwy, Mwz, \
-                               Flz, Mlx, Mly, Fax, Fay, Faz, Max, May, Maz)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double depth = zw[i] + eta[i];
+  // Chunks of kChunk cubes: pass 3a gathers the waterline table into T (the only indexed loads),
+  // pass 3b is pure streaming arithmetic over contiguous arrays and vectorises fully.
+  constexpr std::size_t kChunk = 128;
+  alignas(64) double T[C][kChunk];
+  alignas(64) double P[kQ][kChunk];
+  for (std::size_t b0 = 0; b0 < n; b0 += kChunk) {
+  const std::size_t m = n - b0 < kChunk ? n - b0 : kChunk;
+  for (std::size_t q = 0; q < m; ++q) {
+    const double depth = zw[b0 + q] + eta[b0 + q];
     depth_sum += depth;  // a NaN from the sea or the state shows up here
     // WaterlineTable::lookup, inlined (same arithmetic).
     double s = (depth + h_max) * inv_dh;
@@ -130,23 +135,19 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
     j = j < K ? j : K - 1;
     const double t = s - static_cast<double>(j);
     const double* r0 = tab + j * C;
-    const double* r1 = r0 + C;
-    const double tv = r0[0] + t * (r1[0] - r0[0]);
-    const double tm1 = r0[1] + t * (r1[1] - r0[1]);
-    const double tm2 = r0[2] + t * (r1[2] - r0[2]);
-    const double tm3 = r0[3] + t * (r1[3] - r0[3]);
-    const double A0 = r0[4] + t * (r1[4] - r0[4]);
-    const double A1 = r0[5] + t * (r1[5] - r0[5]);
-    const double A2 = r0[6] + t * (r1[6] - r0[6]);
-    const double A3 = r0[7] + t * (r1[7] - r0[7]);
-    const double A4 = r0[8] + t * (r1[8] - r0[8]);
-    const double A5 = r0[9] + t * (r1[9] - r0[9]);
+    for (int c = 0; c < C; ++c) T[c][q] = r0[c] + t * (r0[C + c] - r0[c]);
+  }
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::size_t i = b0 + q;
+    const double tv = T[0][q], tm1 = T[1][q], tm2 = T[2][q], tm3 = T[3][q];
+    const double A0 = T[4][q], A1 = T[5][q], A2 = T[6][q], A3 = T[7][q], A4 = T[8][q],
+                 A5 = T[9][q];
     const double cx = cxp[i], cy = cyp[i], cz = czp[i];
     const double ws = infl[i];
-    sumV += tv * ws;
-    sSx += (cx * tv + tm1) * ws;
-    sSy += (cy * tv + tm2) * ws;
-    sSz += (cz * tv + tm3) * ws;
+    P[0][q] = tv * ws;
+    P[1][q] = (cx * tv + tm1) * ws;
+    P[2][q] = (cy * tv + tm2) * ws;
+    P[3][q] = (cz * tv + tm3) * ws;
     // Velocity of the cube centre in B.
     const double vx = vCx + omy * cz - omz * cy;
     const double vy = vCy + omz * cx - omx * cz;
@@ -184,18 +185,39 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
     const double fax = -cax * (Bp0 * gx * gx - Bn0 * hx * hx);
     const double fay = -cay * (Bp1 * gy * gy - Bn1 * hy * hy);
     const double faz = -caz * (Bp2 * gz * gz - Bn2 * hz * hz);
-    Fwx += fwx; Fwy += fwy; Fwz += fwz;
-    Mwx += cy * fwz - cz * fwy;
-    Mwy += cz * fwx - cx * fwz;
-    Mwz += cx * fwy - cy * fwx;
-    Flz += flz;
-    Mlx += cy * flz;
-    Mly -= cx * flz;
-    Fax += fax; Fay += fay; Faz += faz;
-    Max += cy * faz - cz * fay;
-    May += cz * fax - cx * faz;
-    Maz += cx * fay - cy * fax;
+    P[4][q] = fwx; P[5][q] = fwy; P[6][q] = fwz;
+    P[7][q] = cy * fwz - cz * fwy;
+    P[8][q] = cz * fwx - cx * fwz;
+    P[9][q] = cx * fwy - cy * fwx;
+    P[10][q] = flz;
+    P[11][q] = cy * flz;
+    P[12][q] = -cx * flz;
+    P[13][q] = fax; P[14][q] = fay; P[15][q] = faz;
+    P[16][q] = cy * faz - cz * fay;
+    P[17][q] = cz * fax - cx * faz;
+    P[18][q] = cx * fay - cy * fax;
   }
+  // Pass 4: sums over the chunk, four interleaved partial sums per quantity (vectorises
+  // without reassociating a single chain).
+  for (int k = 0; k < kQ; ++k) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    std::size_t q = 0;
+    for (; q + 4 <= m; q += 4) {
+      s0 += P[k][q];
+      s1 += P[k][q + 1];
+      s2 += P[k][q + 2];
+      s3 += P[k][q + 3];
+    }
+    for (; q < m; ++q) s0 += P[k][q];
+    acc[k] += (s0 + s1) + (s2 + s3);
+  }
+  }
+  double& sumV = acc[0]; double& sSx = acc[1]; double& sSy = acc[2]; double& sSz = acc[3];
+  double& Fwx = acc[4]; double& Fwy = acc[5]; double& Fwz = acc[6];
+  double& Mwx = acc[7]; double& Mwy = acc[8]; double& Mwz = acc[9];
+  double& Flz = acc[10]; double& Mlx = acc[11]; double& Mly = acc[12];
+  double& Fax = acc[13]; double& Fay = acc[14]; double& Faz = acc[15];
+  double& Max = acc[16]; double& May = acc[17]; double& Maz = acc[18];
   o.sumV = sumV; o.sSx = sSx; o.sSy = sSy; o.sSz = sSz; o.depth_sum = depth_sum;
   o.Fwx = Fwx; o.Fwy = Fwy; o.Fwz = Fwz; o.Mwx = Mwx; o.Mwy = Mwy; o.Mwz = Mwz;
   o.Flz = Flz; o.Mlx = Mlx; o.Mly = Mly;
