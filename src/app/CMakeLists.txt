@@ -7,3 +7,5 @@ foreach(lib core config sea hull physics cueing kinematics safety can canopen sh
     target_link_libraries(wavecue PRIVATE wavecue_${lib})
   endif()
 endforeach()
+# At the top of the build dir, so scripts find it as $BUILD_DIR/wavecue.
+set_target_properties(wavecue PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
