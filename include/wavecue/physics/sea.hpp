@@ -256,6 +256,88 @@ class SeaPatch {
   std::array<std::vector<double>, 6> f_;  // eta, sx, sy, vx, vy, vz
 };
 
+/// A WORLD-FIXED lattice of sea samples with linear interpolation in space and time: the boat
+/// model's fast sampling of a wavy sea (docs/physics.md "Speed").
+///
+/// Nodes sit at (i d, j d) in W (i, j integers, spacing d). Each node belongs to one of G time
+/// groups, g = (i mod G), and holds two exact samples of the sea (height, water velocity) at
+/// the ends of its group's current time bracket [t_a, t_a + T], T = G * D (D = group offset):
+///   t_a(g, t) = g D + floor((t - g D) / T) T.
+/// The value of a node at time t is the linear interpolation of the two samples, and the value
+/// at a point the bilinear interpolation of the four nodes around it. Both are PURE functions
+/// of (point, t): what was cached before only changes the cost, never the result.
+/// ERROR against the sea itself, per wave component of amplitude A, wavenumber k, frequency w
+/// (bilinear on a square cell: |e| <= (d^2/8)(|f_xx| + |f_yy|); linear in time: |e| <= T^2/8 |f_tt|):
+///   height   |d eta| <= sum A k^2 d^2 / 8 + sum A w^2 T^2 / 8
+///   velocity |d v|   <= sum A w k^2 d^2 / 8 + sum A w^3 T^2 / 8
+/// (triangle-inequality sums over components; the measured error is several times smaller, and
+/// the Gerstner crest sharpening adds a little on top: height_bound_m() and the tests).
+/// COST: update() brings every node of the window to time t. In 1 ms steps with D = 1 ms one
+/// group rolls over per step: its nodes take one new sample each (about nodes / G sea
+/// evaluations per step); nodes entering the window (the boat moved a cell, or turned) take
+/// two. Storage is a ring of capacity_x x capacity_y slots sized at construction; update() and
+/// interpolate() are noexcept and allocation-free.
+class SeaLattice {
+ public:
+  /// Throws std::invalid_argument unless spacing > 0, 2 <= capacity_x, capacity_y,
+  /// capacity_x * capacity_y <= 262144, group offset > 0 and 1 <= groups <= 1000.
+  SeaLattice(double spacing_m, std::size_t capacity_x, std::size_t capacity_y,
+             time_ns group_offset, int groups);
+
+  /// Makes the window cover the W rectangle [x_min, x_max] x [y_min, y_max] (if it is wider than
+  /// the capacity the window keeps the centre and the points outside are clamped and counted by
+  /// interpolate()) and brings every window node to time t. Returns the number of sea
+  /// evaluations made (points), or 0 with valid() == false for a non-finite rectangle.
+  std::size_t update(const Sea& sea, double x_min, double x_max, double y_min, double y_max,
+                     time_ns t) noexcept;
+  /// Bilinear values at the points from the last update(). Fills eta_m (required) and any
+  /// non-null velocity output; slopes (if asked) are those of the bilinear interpolant.
+  /// Points outside the window are clamped to its edge; returns how many were outside.
+  std::size_t interpolate(const SeaPoints& points, const SeaSamples& out) const noexcept;
+
+  bool valid() const noexcept { return valid_; }
+  double spacing_m() const noexcept { return d_; }
+  time_ns bracket_ns() const noexcept { return period_; }
+  std::size_t window_nx() const noexcept { return wnx_; }
+  std::size_t window_ny() const noexcept { return wny_; }
+  std::size_t capacity() const noexcept { return cap_x_ * cap_y_; }
+  /// Window origin (node (i0, j0) is at (i0 d, j0 d)) and the current-time field, row-major
+  /// (index (j - j0) * window_nx() + (i - i0)); quantity 0 eta, 1..3 vx, vy, vz.
+  long i0() const noexcept { return i0_; }
+  long j0() const noexcept { return j0_; }
+  const double* field(int quantity) const noexcept { return cur_[static_cast<std::size_t>(quantity)].data(); }
+
+  /// The error bounds above for a sea (0 for a sea without components).
+  static double height_bound_m(const Sea& sea, double spacing_m, time_ns bracket) noexcept;
+  static double velocity_bound_m_s(const Sea& sea, double spacing_m, time_ns bracket) noexcept;
+
+ private:
+  struct Job {
+    std::uint32_t slot;
+    std::uint32_t bucket;  // 2 g + (0: sample at t_a, 1: at t_b)
+  };
+  time_ns bracket_start(long i, time_ns t) const noexcept;
+  std::size_t slot_of(long i, long j) const noexcept;
+
+  double d_;
+  std::size_t cap_x_, cap_y_;
+  time_ns offset_, period_;
+  int groups_;
+  bool valid_ = false;
+  long i0_ = 0, j0_ = 0;
+  std::size_t wnx_ = 0, wny_ = 0;
+  // Per slot: world node it holds, its bracket start, samples at both ends (eta, vx, vy, vz).
+  std::vector<long> tag_i_, tag_j_;
+  std::vector<time_ns> ta_;
+  std::array<std::vector<double>, 4> fa_, fb_;
+  std::array<std::vector<double>, 4> cur_;  // current-time field over the window (row-major)
+  // Scratch for the evaluations of one update (capacity 2 x slots).
+  std::vector<Job> jobs_, sorted_;
+  std::vector<std::uint32_t> bucket_count_;
+  std::vector<double> px_, py_;
+  std::array<std::vector<double>, 4> pv_;
+};
+
 /// Reads a `sea:` mapping (config/sea/*.yaml; keys in docs/sea_hull.md). Throws
 /// config::ConfigError naming the file and key on bad input.
 std::shared_ptr<Sea> load_sea(const config::Node& sea_section);

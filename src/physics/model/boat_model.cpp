@@ -36,11 +36,31 @@ class ForceWorkspace {
   // Sea patch (BoatConfig::SeaSampling); null when sampling directly.
   std::unique_ptr<SeaPatch> patch;
   int patch_age = 0;                    // evaluations since the last refresh
-  bool patch_valid = false;
+  bool patch_valid = false;             // false after reset(): the next evaluation is a cold start
+  // World-fixed time-bracketed lattice (kAuto on a wavy sea; sea.hpp SeaLattice); null otherwise.
+  std::unique_ptr<SeaLattice> lattice;
+  Eigen::Vector3d box_c_B = Eigen::Vector3d::Zero();  // box of the cube centres, from the CoM, B
+  Eigen::Vector3d box_h_B = Eigen::Vector3d::Zero();  // its half extents
 };
 
 namespace {
 
+// kAuto's lattice (docs/physics.md "Speed"): the spacing is chosen from the sea so that the
+// spatial part of SeaLattice's height bound, sum A k^2 d^2 / 8, is kLatticeSpaceTolM (within
+// [kLatticeMinSpacingM, kLatticeMaxSpacingM]); kLatticeGroups groups 1 ms apart give a time
+// bracket T = 20 ms (time part sum A w^2 T^2 / 8: 0.23 mm on the benchmark's Hs 1 m sea).
+constexpr double kLatticeSpaceTolM = 0.003;
+constexpr double kLatticeMinSpacingM = 0.1;
+constexpr double kLatticeMaxSpacingM = 1.0;
+constexpr int kLatticeGroups = 20;
+
+double lattice_spacing_for(const Sea& sea) noexcept {
+  double ak2 = 0.0;
+  for (const WaveComponent& c : sea.components())
+    ak2 += c.amplitude_m * (c.kx_rad_m * c.kx_rad_m + c.ky_rad_m * c.ky_rad_m);
+  const double d = ak2 > 0.0 ? std::sqrt(8.0 * kLatticeSpaceTolM / ak2) : kLatticeMaxSpacingM;
+  return std::clamp(d, kLatticeMinSpacingM, kLatticeMaxSpacingM);
+}
 
 // Ray from o along unit d (W) against an oriented box; hit within [0, range]?
 bool ray_hits_box(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double range,
@@ -312,6 +332,28 @@ BoatModel::BoatModel(BoatConfig config, const Sea& sea)
       w.patch = std::make_unique<SeaPatch>(nx, ny, d);
     }
   }
+  // Box of the cube centres (for the lattice window) and, for kAuto on a wavy sea, the lattice:
+  // capacity for the box at any attitude (horizontal half extent <= |h|), used when its steady
+  // cost (nodes / groups evaluations per 1 ms step) is at most half the direct cost (n).
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d c_i(w.cx[i], w.cy[i], w.cz[i]);
+      lo = lo.cwiseMin(c_i);
+      hi = hi.cwiseMax(c_i);
+    }
+    w.box_c_B = 0.5 * (lo + hi);
+    w.box_h_B = 0.5 * (hi - lo);
+  }
+  if (cfg_.sea_sampling == BoatConfig::SeaSampling::kAuto && !sea.components().empty()) {
+    const double d = lattice_spacing_for(sea);
+    const auto cap = static_cast<std::size_t>(std::ceil(2.0 * w.box_h_B.norm() / d)) + 3;
+    if (cap * cap <= 262144 && 2 * cap * cap <= n * static_cast<std::size_t>(kLatticeGroups)) {
+      w.lattice = std::make_unique<SeaLattice>(d, cap, cap, kNsPerMs, kLatticeGroups);
+      w.patch.reset();
+    }
+  }
   reset();
 }
 
@@ -395,7 +437,33 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   const SeaPoints pts{n, w.xw.data(), w.yw.data()};
   const SeaSamples smp{w.eta.data(), nullptr, nullptr, w.svx.data(), w.svy.data(), w.svz.data()};
   int patch_outside = 0;
-  if (w.patch) {
+  bool from_grid = false;
+  if (w.lattice) {
+    // Window: the horizontal box of the cube centres at this attitude.
+    const Eigen::Vector3d c_W = x.p_WC + R * w.box_c_B;
+    const Eigen::Vector3d h_W = R.cwiseAbs() * w.box_h_B;
+    const double dl = w.lattice->spacing_m();
+    const double est_nodes = (2.0 * h_W.x() / dl + 2.0) * (2.0 * h_W.y() / dl + 2.0);
+    // Cold start (first evaluation after reset): filling the lattice costs two samples per
+    // node. Unless that is at most half the direct sum (the same 2x margin as the rest of
+    // kAuto: interpolation and bookkeeping are not free), this one evaluation is direct and
+    // the lattice fills on the next.
+    const bool cold = !w.patch_valid;
+    w.patch_valid = true;
+    if (cold && 4.0 * est_nodes > static_cast<double>(n)) {
+      sea_->evaluate(pts, t, smp);
+    } else {
+      w.lattice->update(*sea_, c_W.x() - h_W.x(), c_W.x() + h_W.x(), c_W.y() - h_W.y(),
+                        c_W.y() + h_W.y(), t);
+      if (w.lattice->valid()) {
+        patch_outside = static_cast<int>(w.lattice->interpolate(pts, smp));
+        from_grid = true;
+      } else {
+        sea_->evaluate(pts, t, smp);  // non-finite position: direct (the NaN is caught below)
+      }
+    }
+  } else if (w.patch) {
+    from_grid = true;
     if (!w.patch_valid || w.patch_age >= cfg_.sea_patch_refresh_steps) {
       w.patch->update(*sea_, x.p_WC.x(), x.p_WC.y(), std::atan2(R(1, 0), R(0, 0)), t);
       w.patch_valid = std::isfinite(x.p_WC.x()) && std::isfinite(x.p_WC.y());
@@ -507,7 +575,7 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   b.helix_submerged = helix_frac;
   b.shadowed_faces = shadowed;
   b.sea_patch_outside = patch_outside;
-  b.sea_from_patch = w.patch != nullptr;
+  b.sea_from_patch = from_grid;
   b.total.F_B = b.weight.F_B + b.buoyancy.F_B + b.air.F_B + b.water.F_B + b.lift.F_B +
                 b.propeller.F_B;
   b.total.M_B = b.buoyancy.M_B + b.air.M_B + b.water.M_B + b.lift.M_B + b.propeller.M_B;

@@ -1,6 +1,6 @@
 # wavecue_sea: the sea as an input of the boat model (include/wavecue/physics/sea.hpp).
-wavecue_library(sea SOURCES sea.cpp spectrum.cpp sea_config.cpp sea_patch.cpp
+wavecue_library(sea SOURCES sea.cpp spectrum.cpp sea_config.cpp sea_patch.cpp sea_lattice.cpp
   DEPS wavecue::config Eigen3::Eigen)
 # The Gerstner kernel needs the loop vectoriser at full strength (-O2 in GCC 12 only runs the
 # "very cheap" model, which leaves the sincos loops scalar: 4x slower, see docs/sea_hull.md).
-set_source_files_properties(sea.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(sea.cpp sea_lattice.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -112,9 +112,11 @@ struct ChunkOut {
 
 // One chunk of m <= kChunk points. Component loop outside, point loop inside (vectorises over
 // points; no reductions across lanes).
-__attribute__((target_clones("avx2", "default")))
-void gerstner_chunk(const KernelIn& in, std::size_t m, const double* __restrict x,
-                    const double* __restrict y, ChunkOut& o) noexcept {
+// kSlopes = false skips the gradient and Jacobian sums (6 of the 10 per component and point)
+// when the caller did not ask for slopes (the boat model and the SeaLattice never do).
+template <bool kSlopes>
+inline void gerstner_chunk_impl(const KernelIn& in, std::size_t m, const double* __restrict x,
+                                const double* __restrict y, ChunkOut& o) noexcept {
   double x0[kChunk], y0[kChunk], dx[kChunk], dy[kChunk];
   for (std::size_t j = 0; j < m; ++j) {
     x0[j] = x[j];
@@ -153,26 +155,41 @@ void gerstner_chunk(const KernelIn& in, std::size_t m, const double* __restrict 
       double s, co;
       detail::fast_sincos(kx * x0[j] + ky * y0[j] + c, s, co);
       et[j] += a * s;
-      gx[j] += akx * co;
-      gy[j] += aky * co;
-      jxx[j] -= qxkx * s;
-      jxy[j] -= qxky * s;
-      jyx[j] -= qykx * s;
-      jyy[j] -= qyky * s;
+      if constexpr (kSlopes) {
+        gx[j] += akx * co;
+        gy[j] += aky * co;
+        jxx[j] -= qxkx * s;
+        jxy[j] -= qxky * s;
+        jyx[j] -= qykx * s;
+        jyy[j] -= qyky * s;
+      }
       hx[j] += awdx * s;
       hy[j] += awdy * s;
       dt[j] += aw * co;  // = -d(eta)/dt = vz (NED, down)
     }
   }
   for (std::size_t j = 0; j < m; ++j) {
-    const double inv_det = 1.0 / (jxx[j] * jyy[j] - jxy[j] * jyx[j]);
     o.eta[j] = et[j];
-    o.sx[j] = (jyy[j] * gx[j] - jyx[j] * gy[j]) * inv_det;
-    o.sy[j] = (jxx[j] * gy[j] - jxy[j] * gx[j]) * inv_det;
+    if constexpr (kSlopes) {
+      const double inv_det = 1.0 / (jxx[j] * jyy[j] - jxy[j] * jyx[j]);
+      o.sx[j] = (jyy[j] * gx[j] - jyx[j] * gy[j]) * inv_det;
+      o.sy[j] = (jxx[j] * gy[j] - jxy[j] * gx[j]) * inv_det;
+    }
     o.vx[j] = hx[j];
     o.vy[j] = hy[j];
     o.vz[j] = dt[j];
   }
+}
+
+__attribute__((target_clones("avx2", "default")))
+void gerstner_chunk(const KernelIn& in, std::size_t m, const double* __restrict x,
+                    const double* __restrict y, ChunkOut& o) noexcept {
+  gerstner_chunk_impl<true>(in, m, x, y, o);
+}
+__attribute__((target_clones("avx2", "default")))
+void gerstner_chunk_no_slopes(const KernelIn& in, std::size_t m, const double* __restrict x,
+                              const double* __restrict y, ChunkOut& o) noexcept {
+  gerstner_chunk_impl<false>(in, m, x, y, o);
 }
 
 }  // namespace
@@ -189,10 +206,14 @@ void GerstnerSea::evaluate(const SeaPoints& points, time_ns t, const SeaSamples&
   const KernelIn in{a_.data(), kx_.data(), ky_.data(), w_.data(), c, qax_.data(), qay_.data(),
                     count_, iterations_};
   ChunkOut o;
+  const bool slopes = out.deta_dx != nullptr || out.deta_dy != nullptr;
   const Eigen::Vector3d& cur = current_W_;
   for (std::size_t start = 0; start < points.n; start += kChunk) {
     const std::size_t m = std::min(kChunk, points.n - start);
-    gerstner_chunk(in, m, points.x_W + start, points.y_W + start, o);
+    if (slopes)
+      gerstner_chunk(in, m, points.x_W + start, points.y_W + start, o);
+    else
+      gerstner_chunk_no_slopes(in, m, points.x_W + start, points.y_W + start, o);
     if (out.eta_m) std::copy_n(o.eta, m, out.eta_m + start);
     if (out.deta_dx) std::copy_n(o.sx, m, out.deta_dx + start);
     if (out.deta_dy) std::copy_n(o.sy, m, out.deta_dy + start);

@@ -1,0 +1,208 @@
+// SeaLattice: world-fixed sea samples, linear in time between two exact samples per node,
+// bilinear in space (sea.hpp has the maths and the error bounds).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "wavecue/physics/sea.hpp"
+
+namespace wavecue::physics {
+
+namespace {
+long floor_div(time_ns a, time_ns b) noexcept {  // b > 0
+  const time_ns q = a / b;
+  return static_cast<long>((a % b != 0 && a < 0) ? q - 1 : q);
+}
+long pos_mod(long a, long m) noexcept {
+  const long r = a % m;
+  return r < 0 ? r + m : r;
+}
+}  // namespace
+
+SeaLattice::SeaLattice(double spacing_m, std::size_t capacity_x, std::size_t capacity_y,
+                       time_ns group_offset, int groups)
+    : d_(spacing_m), cap_x_(capacity_x), cap_y_(capacity_y), offset_(group_offset),
+      period_(group_offset * groups), groups_(groups) {
+  if (!(spacing_m > 0.0) || !std::isfinite(spacing_m) || capacity_x < 2 || capacity_y < 2 ||
+      capacity_x * capacity_y > 262144 || group_offset <= 0 || groups < 1 || groups > 1000)
+    throw std::invalid_argument(
+        "SeaLattice: need spacing > 0, 2 <= capacity_x, capacity_y, capacity_x * capacity_y <= "
+        "262144, group offset > 0 and 1 <= groups <= 1000");
+  const std::size_t n = cap_x_ * cap_y_;
+  tag_i_.assign(n, std::numeric_limits<long>::min());
+  tag_j_.assign(n, std::numeric_limits<long>::min());
+  ta_.assign(n, 0);
+  for (auto& f : fa_) f.assign(n, 0.0);
+  for (auto& f : fb_) f.assign(n, 0.0);
+  for (auto& f : cur_) f.assign(n, 0.0);
+  jobs_.resize(2 * n);
+  sorted_.resize(2 * n);
+  bucket_count_.assign(2 * static_cast<std::size_t>(groups_) + 1, 0);
+  px_.assign(2 * n, 0.0);
+  py_.assign(2 * n, 0.0);
+  for (auto& f : pv_) f.assign(2 * n, 0.0);
+}
+
+time_ns SeaLattice::bracket_start(long i, time_ns t) const noexcept {
+  const time_ns g0 = static_cast<time_ns>(pos_mod(i, groups_)) * offset_;
+  return g0 + static_cast<time_ns>(floor_div(t - g0, period_)) * period_;
+}
+
+std::size_t SeaLattice::slot_of(long i, long j) const noexcept {
+  return static_cast<std::size_t>(pos_mod(i, static_cast<long>(cap_x_))) +
+         cap_x_ * static_cast<std::size_t>(pos_mod(j, static_cast<long>(cap_y_)));
+}
+
+std::size_t SeaLattice::update(const Sea& sea, double x_min, double x_max, double y_min,
+                               double y_max, time_ns t) noexcept {
+  // Node indices of the window: cells [i, i+1] covering [x_min, x_max] (limit: 1e9 cells).
+  constexpr double kLimit = 1e9;
+  const double u0 = x_min / d_, u1 = x_max / d_, v0 = y_min / d_, v1 = y_max / d_;
+  if (!(std::fabs(u0) < kLimit && std::fabs(u1) < kLimit && std::fabs(v0) < kLimit &&
+        std::fabs(v1) < kLimit && u0 <= u1 && v0 <= v1)) {
+    valid_ = false;
+    return 0;
+  }
+  const auto window = [](double a, double b, std::size_t cap, long& first, std::size_t& count) {
+    long lo = static_cast<long>(std::floor(a)), hi = static_cast<long>(std::floor(b)) + 1;
+    if (hi - lo + 1 > static_cast<long>(cap)) {  // too wide: keep the centre
+      const long mid = (lo + hi) / 2;
+      lo = mid - static_cast<long>(cap) / 2;
+      hi = lo + static_cast<long>(cap) - 1;
+    }
+    first = lo;
+    count = static_cast<std::size_t>(hi - lo + 1);
+  };
+  window(u0, u1, cap_x_, i0_, wnx_);
+  window(v0, v1, cap_y_, j0_, wny_);
+
+  // 1. Classify every window node: current, rolled over by one bracket (one new sample at the
+  //    bracket end), or new / far off in time (both samples).
+  std::size_t njobs = 0;
+  for (std::size_t gx = 0; gx < wnx_; ++gx) {
+    const long i = i0_ + static_cast<long>(gx);
+    const time_ns ta = bracket_start(i, t);
+    const auto g = static_cast<std::uint32_t>(pos_mod(i, groups_));
+    for (std::size_t gy = 0; gy < wny_; ++gy) {
+      const long j = j0_ + static_cast<long>(gy);
+      const std::size_t s = slot_of(i, j);
+      const bool same_node = tag_i_[s] == i && tag_j_[s] == j;
+      if (same_node && ta_[s] == ta) continue;
+      if (same_node && ta_[s] + period_ == ta) {
+        for (int q = 0; q < 4; ++q) fa_[q][s] = fb_[q][s];
+        jobs_[njobs++] = {static_cast<std::uint32_t>(s), 2 * g + 1};
+      } else {
+        jobs_[njobs++] = {static_cast<std::uint32_t>(s), 2 * g};
+        jobs_[njobs++] = {static_cast<std::uint32_t>(s), 2 * g + 1};
+      }
+      tag_i_[s] = i;
+      tag_j_[s] = j;
+      ta_[s] = ta;
+    }
+  }
+  // 2. Evaluate the sea once per (group, bracket end) that has work (counting sort by bucket).
+  if (njobs > 0) {
+    std::fill(bucket_count_.begin(), bucket_count_.end(), 0u);
+    for (std::size_t k = 0; k < njobs; ++k) ++bucket_count_[jobs_[k].bucket + 1];
+    for (std::size_t b = 1; b < bucket_count_.size(); ++b) bucket_count_[b] += bucket_count_[b - 1];
+    // bucket_count_[b] is now the start of bucket b; fill and advance.
+    for (std::size_t k = 0; k < njobs; ++k) sorted_[bucket_count_[jobs_[k].bucket]++] = jobs_[k];
+    std::size_t start = 0;
+    while (start < njobs) {
+      const std::uint32_t bucket = sorted_[start].bucket;
+      std::size_t end = start;
+      while (end < njobs && sorted_[end].bucket == bucket) {
+        const std::size_t s = sorted_[end].slot;
+        px_[end] = static_cast<double>(tag_i_[s]) * d_;
+        py_[end] = static_cast<double>(tag_j_[s]) * d_;
+        ++end;
+      }
+      const std::size_t s0 = sorted_[start].slot;
+      const time_ns te = ta_[s0] + ((bucket & 1u) ? period_ : 0);
+      const std::size_t m = end - start;
+      sea.evaluate({m, px_.data() + start, py_.data() + start}, te,
+                   {pv_[0].data() + start, nullptr, nullptr, pv_[1].data() + start,
+                    pv_[2].data() + start, pv_[3].data() + start});
+      auto& dst = (bucket & 1u) ? fb_ : fa_;
+      for (std::size_t k = start; k < end; ++k) {
+        const std::size_t s = sorted_[k].slot;
+        for (int q = 0; q < 4; ++q) dst[q][s] = pv_[q][k];
+      }
+      start = end;
+    }
+  }
+  // 3. The field at time t over the window, row-major (linear in time within each bracket).
+  const double inv_T = 1.0 / static_cast<double>(period_);
+  for (std::size_t gx = 0; gx < wnx_; ++gx) {
+    const long i = i0_ + static_cast<long>(gx);
+    const double w = static_cast<double>(t - bracket_start(i, t)) * inv_T;
+    for (std::size_t gy = 0; gy < wny_; ++gy) {
+      const std::size_t s = slot_of(i, j0_ + static_cast<long>(gy));
+      const std::size_t k = gy * wnx_ + gx;
+      for (int q = 0; q < 4; ++q) cur_[q][k] = fa_[q][s] + w * (fb_[q][s] - fa_[q][s]);
+    }
+  }
+  valid_ = true;
+  return njobs;
+}
+
+std::size_t SeaLattice::interpolate(const SeaPoints& p, const SeaSamples& out) const noexcept {
+  const double inv = 1.0 / d_;
+  const double ox = static_cast<double>(i0_), oy = static_cast<double>(j0_);
+  const double gx_max = static_cast<double>(wnx_ - 1), gy_max = static_cast<double>(wny_ - 1);
+  const std::size_t nx = wnx_;
+  const double* f0 = cur_[0].data();
+  const double* f1 = cur_[1].data();
+  const double* f2 = cur_[2].data();
+  const double* f3 = cur_[3].data();
+  std::size_t outside = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double gu = p.x_W[i] * inv - ox;
+    double gv = p.y_W[i] * inv - oy;
+    const bool in = gu >= 0.0 && gu <= gx_max && gv >= 0.0 && gv <= gy_max;
+    outside += in ? 0u : 1u;
+    gu = std::clamp(gu, 0.0, gx_max);
+    gv = std::clamp(gv, 0.0, gy_max);
+    const auto iu = std::min(static_cast<std::size_t>(gu), nx - 2);
+    const auto iv = std::min(static_cast<std::size_t>(gv), wny_ - 2);
+    const double fu = gu - static_cast<double>(iu), fv = gv - static_cast<double>(iv);
+    const std::size_t k = iv * nx + iu;
+    const double w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
+    out.eta_m[i] = w00 * f0[k] + w10 * f0[k + 1] + w01 * f0[k + nx] + w11 * f0[k + nx + 1];
+    if (out.deta_dx)
+      out.deta_dx[i] = ((1 - fv) * (f0[k + 1] - f0[k]) + fv * (f0[k + nx + 1] - f0[k + nx])) * inv;
+    if (out.deta_dy)
+      out.deta_dy[i] = ((1 - fu) * (f0[k + nx] - f0[k]) + fu * (f0[k + nx + 1] - f0[k + 1])) * inv;
+    if (out.vx_W_m_s)
+      out.vx_W_m_s[i] = w00 * f1[k] + w10 * f1[k + 1] + w01 * f1[k + nx] + w11 * f1[k + nx + 1];
+    if (out.vy_W_m_s)
+      out.vy_W_m_s[i] = w00 * f2[k] + w10 * f2[k + 1] + w01 * f2[k + nx] + w11 * f2[k + nx + 1];
+    if (out.vz_W_m_s)
+      out.vz_W_m_s[i] = w00 * f3[k] + w10 * f3[k + 1] + w01 * f3[k + nx] + w11 * f3[k + nx + 1];
+  }
+  return outside;
+}
+
+namespace {
+double bound(const Sea& sea, double d, time_ns T, int w_power) noexcept {
+  const double Ts = to_seconds(T);
+  double e = 0.0;
+  for (const WaveComponent& c : sea.components()) {
+    const double k2 = c.kx_rad_m * c.kx_rad_m + c.ky_rad_m * c.ky_rad_m;
+    const double w = c.omega_rad_s;
+    const double wp = w_power == 0 ? 1.0 : w;
+    e += c.amplitude_m * wp * (k2 * d * d + w * w * Ts * Ts) / 8.0;
+  }
+  return e;
+}
+}  // namespace
+
+double SeaLattice::height_bound_m(const Sea& sea, double d, time_ns T) noexcept {
+  return bound(sea, d, T, 0);
+}
+double SeaLattice::velocity_bound_m_s(const Sea& sea, double d, time_ns T) noexcept {
+  return bound(sea, d, T, 1);
+}
+
+}  // namespace wavecue::physics
