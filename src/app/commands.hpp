@@ -14,6 +14,7 @@ void add_cueing_commands(CLI::App& app);   // cmd_cueing.cpp: washout, cue evalu
 void add_safety_commands(CLI::App& app);   // cmd_safety.cpp: certify
 void add_can_commands(CLI::App& app);      // cmd_can.cpp: drives, busload
 void add_rt_commands(CLI::App& app);       // cmd_rt.cpp: run, ctl, watch
+void add_canlog_commands(CLI::App& app);  // cmd_canlog.cpp: canlog (candump -L log, batched)
 
 /// Exit status for usage errors and refused input (config, operator commands).
 inline constexpr int kExitBadInput = 2;

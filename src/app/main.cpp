@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   wavecue::app::add_safety_commands(app);
   wavecue::app::add_can_commands(app);
   wavecue::app::add_rt_commands(app);
+  wavecue::app::add_canlog_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
