@@ -295,6 +295,13 @@ class SeaLattice {
   /// Points outside the window are clamped to its edge; returns how many were outside.
   std::size_t interpolate(const SeaPoints& points, const SeaSamples& out) const noexcept;
 
+  /// The same bilinear values (eta and the three velocities, every pointer of `value` and
+  /// `along` required, slopes ignored) plus, in `along`, the derivative of each along the
+  /// horizontal vector (ex, ey): grad f . e of the bilinear interpolant. The boat model uses it
+  /// once per column of cubes and extends linearly along the column.
+  std::size_t interpolate_along(const SeaPoints& points, double ex, double ey,
+                                const SeaSamples& value, const SeaSamples& along) const noexcept;
+
   bool valid() const noexcept { return valid_; }
   double spacing_m() const noexcept { return d_; }
   time_ns bracket_ns() const noexcept { return period_; }
@@ -317,7 +324,6 @@ class SeaLattice {
     std::uint32_t bucket;  // 2 g + (0: sample at t_a, 1: at t_b)
   };
   time_ns bracket_start(long i, time_ns t) const noexcept;
-  std::size_t slot_of(long i, long j) const noexcept;
 
   double d_;
   std::size_t cap_x_, cap_y_;
@@ -336,6 +342,10 @@ class SeaLattice {
   std::vector<std::uint32_t> bucket_count_;
   std::vector<double> px_, py_;
   std::array<std::vector<double>, 4> pv_;
+  // Per window column / row of the last update: slot offsets, group, bracket start, weight.
+  std::vector<std::uint32_t> col_slot_, col_g_, row_slot_;
+  std::vector<time_ns> col_ta_;
+  std::vector<double> col_w_;
 };
 
 /// Reads a `sea:` mapping (config/sea/*.yaml; keys in docs/sea_hull.md). Throws

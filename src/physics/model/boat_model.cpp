@@ -41,6 +41,12 @@ class ForceWorkspace {
   std::unique_ptr<SeaLattice> lattice;
   Eigen::Vector3d box_c_B = Eigen::Vector3d::Zero();  // box of the cube centres, from the CoM, B
   Eigen::Vector3d box_h_B = Eigen::Vector3d::Zero();  // its half extents
+  // Columns of cubes (same lattice i, j): the lattice is sampled once per column at its mid
+  // point and extended linearly along the column axis z_B. CSR: the cubes of column c are
+  // col_cube[col_start[c] .. col_start[c+1]), dz = their z_B offset from the mid point.
+  std::vector<std::uint32_t> col_start, col_cube;
+  std::vector<double> col_dz, col_cx, col_cy, col_cz, col_xw, col_yw;
+  std::array<std::vector<double>, 4> col_f, col_s;  // eta, vx, vy, vz and d/dz_B of each
 };
 
 namespace {
@@ -108,7 +114,7 @@ struct KernelOut {
   double Fax = 0, Fay = 0, Faz = 0, Max = 0, May = 0, Maz = 0;
 };
 
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
   constexpr int C = WaterlineTable::kCols;
   const double* __restrict cxp = in.cx;
@@ -245,7 +251,7 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
 }
 
 // Pass 1: cube centres in W.
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void cube_centres_W(std::size_t n, const double* __restrict cx, const double* __restrict cy,
                     const double* __restrict cz, const double* r, double px, double py,
                     double pz, double* __restrict xw, double* __restrict yw,
@@ -352,6 +358,37 @@ BoatModel::BoatModel(BoatConfig config, const Sea& sea)
     if (cap * cap <= 262144 && 2 * cap * cap <= n * static_cast<std::size_t>(kLatticeGroups)) {
       w.lattice = std::make_unique<SeaLattice>(d, cap, cap, kNsPerMs, kLatticeGroups);
       w.patch.reset();
+      // Columns: cubes sorted by lattice (i, j, k).
+      const auto& ijk = c.lattice();
+      std::vector<std::uint32_t> order(n);
+      for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+      std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return ijk[a] < ijk[b];
+      });
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t i = order[k];
+        if (k == 0 || ijk[i][0] != ijk[order[k - 1]][0] || ijk[i][1] != ijk[order[k - 1]][1]) {
+          w.col_start.push_back(static_cast<std::uint32_t>(k));
+          w.col_cx.push_back(w.cx[i]);
+          w.col_cy.push_back(w.cy[i]);
+        }
+        w.col_cube.push_back(i);
+      }
+      w.col_start.push_back(static_cast<std::uint32_t>(n));
+      const std::size_t nc = w.col_cx.size();
+      w.col_cz.resize(nc);
+      w.col_dz.resize(n);
+      for (std::size_t col = 0; col < nc; ++col) {
+        const double z_lo = w.cz[w.col_cube[w.col_start[col]]];
+        const double z_hi = w.cz[w.col_cube[w.col_start[col + 1] - 1]];
+        w.col_cz[col] = 0.5 * (z_lo + z_hi);
+        for (std::uint32_t k = w.col_start[col]; k < w.col_start[col + 1]; ++k)
+          w.col_dz[k] = w.cz[w.col_cube[k]] - w.col_cz[col];
+      }
+      w.col_xw.resize(nc);
+      w.col_yw.resize(nc);
+      for (auto& f : w.col_f) f.resize(nc);
+      for (auto& f : w.col_s) f.resize(nc);
     }
   }
   reset();
@@ -456,7 +493,35 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
       w.lattice->update(*sea_, c_W.x() - h_W.x(), c_W.x() + h_W.x(), c_W.y() - h_W.y(),
                         c_W.y() + h_W.y(), t);
       if (w.lattice->valid()) {
-        patch_outside = static_cast<int>(w.lattice->interpolate(pts, smp));
+        // Once per column (mid point), then linear along the column axis z_B, whose
+        // horizontal part in W is (R02, R12) per metre.
+        const std::size_t nc = w.col_cx.size();
+        const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1),
+                     r12 = R(1, 2), px = x.p_WC.x(), py = x.p_WC.y();
+        for (std::size_t col = 0; col < nc; ++col) {
+          w.col_xw[col] = px + r00 * w.col_cx[col] + r01 * w.col_cy[col] + r02 * w.col_cz[col];
+          w.col_yw[col] = py + r10 * w.col_cx[col] + r11 * w.col_cy[col] + r12 * w.col_cz[col];
+        }
+        patch_outside = static_cast<int>(w.lattice->interpolate_along(
+            {nc, w.col_xw.data(), w.col_yw.data()}, r02, r12,
+            {w.col_f[0].data(), nullptr, nullptr, w.col_f[1].data(), w.col_f[2].data(),
+             w.col_f[3].data()},
+            {w.col_s[0].data(), nullptr, nullptr, w.col_s[1].data(), w.col_s[2].data(),
+             w.col_s[3].data()}));
+        const double *f0 = w.col_f[0].data(), *f1 = w.col_f[1].data(), *f2 = w.col_f[2].data(),
+                     *f3 = w.col_f[3].data(), *s0 = w.col_s[0].data(), *s1 = w.col_s[1].data(),
+                     *s2 = w.col_s[2].data(), *s3 = w.col_s[3].data();
+        const std::uint32_t* cube = w.col_cube.data();
+        const double* dzp = w.col_dz.data();
+        for (std::size_t col = 0; col < nc; ++col)
+          for (std::uint32_t k = w.col_start[col]; k < w.col_start[col + 1]; ++k) {
+            const std::uint32_t i = cube[k];
+            const double dz = dzp[k];
+            w.eta[i] = f0[col] + dz * s0[col];
+            w.svx[i] = f1[col] + dz * s1[col];
+            w.svy[i] = f2[col] + dz * s2[col];
+            w.svz[i] = f3[col] + dz * s3[col];
+          }
         from_grid = true;
       } else {
         sea_->evaluate(pts, t, smp);  // non-finite position: direct (the NaN is caught below)

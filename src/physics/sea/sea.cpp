@@ -181,12 +181,12 @@ inline void gerstner_chunk_impl(const KernelIn& in, std::size_t m, const double*
   }
 }
 
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void gerstner_chunk(const KernelIn& in, std::size_t m, const double* __restrict x,
                     const double* __restrict y, ChunkOut& o) noexcept {
   gerstner_chunk_impl<true>(in, m, x, y, o);
 }
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void gerstner_chunk_no_slopes(const KernelIn& in, std::size_t m, const double* __restrict x,
                               const double* __restrict y, ChunkOut& o) noexcept {
   gerstner_chunk_impl<false>(in, m, x, y, o);
@@ -199,9 +199,13 @@ void GerstnerSea::evaluate(const SeaPoints& points, time_ns t, const SeaSamples&
   alignas(64) double c[kMaxComponents];
   const double ts = to_seconds(t);
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // c = phase - w t reduced to [-pi, pi] by subtracting a multiple of 2 pi (no fmod/remainder
+  // library calls: SeaLattice makes many small calls per step). The product w t carries the
+  // same rounding either way (ulp(w t): 2e-12 rad after an hour).
+  constexpr double kInvTwoPi = 1.0 / kTwoPi;
   for (std::size_t i = 0; i < count_; ++i) {
-    const double wt = std::fmod(w_[i] * ts, kTwoPi);
-    c[i] = std::remainder(ph_[i] - wt, kTwoPi);
+    const double v = ph_[i] - w_[i] * ts;
+    c[i] = v - kTwoPi * std::nearbyint(v * kInvTwoPi);
   }
   const KernelIn in{a_.data(), kx_.data(), ky_.data(), w_.data(), c, qax_.data(), qay_.data(),
                     count_, iterations_};

@@ -40,6 +40,11 @@ SeaLattice::SeaLattice(double spacing_m, std::size_t capacity_x, std::size_t cap
   sorted_.resize(2 * n);
   bucket_count_.assign(2 * static_cast<std::size_t>(groups_) + 1, 0);
   px_.assign(2 * n, 0.0);
+  col_slot_.assign(cap_x_, 0);
+  col_g_.assign(cap_x_, 0);
+  col_ta_.assign(cap_x_, 0);
+  col_w_.assign(cap_x_, 0.0);
+  row_slot_.assign(cap_y_, 0);
   py_.assign(2 * n, 0.0);
   for (auto& f : pv_) f.assign(2 * n, 0.0);
 }
@@ -47,11 +52,6 @@ SeaLattice::SeaLattice(double spacing_m, std::size_t capacity_x, std::size_t cap
 time_ns SeaLattice::bracket_start(long i, time_ns t) const noexcept {
   const time_ns g0 = static_cast<time_ns>(pos_mod(i, groups_)) * offset_;
   return g0 + static_cast<time_ns>(floor_div(t - g0, period_)) * period_;
-}
-
-std::size_t SeaLattice::slot_of(long i, long j) const noexcept {
-  return static_cast<std::size_t>(pos_mod(i, static_cast<long>(cap_x_))) +
-         cap_x_ * static_cast<std::size_t>(pos_mod(j, static_cast<long>(cap_y_)));
 }
 
 std::size_t SeaLattice::update(const Sea& sea, double x_min, double x_max, double y_min,
@@ -80,13 +80,29 @@ std::size_t SeaLattice::update(const Sea& sea, double x_min, double x_max, doubl
   // 1. Classify every window node: current, rolled over by one bracket (one new sample at the
   //    bracket end), or new / far off in time (both samples).
   std::size_t njobs = 0;
+  // Slot of node (i, j) = col_slot_[i - i0] + row_slot_[j - j0] (no division per node).
+  {
+    std::size_t sx = static_cast<std::size_t>(pos_mod(i0_, static_cast<long>(cap_x_)));
+    for (std::size_t gx = 0; gx < wnx_; ++gx) {
+      col_slot_[gx] = static_cast<std::uint32_t>(sx);
+      sx = sx + 1 == cap_x_ ? 0 : sx + 1;
+      const long i = i0_ + static_cast<long>(gx);
+      col_ta_[gx] = bracket_start(i, t);
+      col_g_[gx] = static_cast<std::uint32_t>(pos_mod(i, groups_));
+    }
+    std::size_t sy = static_cast<std::size_t>(pos_mod(j0_, static_cast<long>(cap_y_)));
+    for (std::size_t gy = 0; gy < wny_; ++gy) {
+      row_slot_[gy] = static_cast<std::uint32_t>(cap_x_ * sy);
+      sy = sy + 1 == cap_y_ ? 0 : sy + 1;
+    }
+  }
   for (std::size_t gx = 0; gx < wnx_; ++gx) {
     const long i = i0_ + static_cast<long>(gx);
-    const time_ns ta = bracket_start(i, t);
-    const auto g = static_cast<std::uint32_t>(pos_mod(i, groups_));
+    const time_ns ta = col_ta_[gx];
+    const std::uint32_t g = col_g_[gx];
     for (std::size_t gy = 0; gy < wny_; ++gy) {
       const long j = j0_ + static_cast<long>(gy);
-      const std::size_t s = slot_of(i, j);
+      const std::size_t s = col_slot_[gx] + row_slot_[gy];
       const bool same_node = tag_i_[s] == i && tag_j_[s] == j;
       if (same_node && ta_[s] == ta) continue;
       if (same_node && ta_[s] + period_ == ta) {
@@ -134,20 +150,122 @@ std::size_t SeaLattice::update(const Sea& sea, double x_min, double x_max, doubl
   }
   // 3. The field at time t over the window, row-major (linear in time within each bracket).
   const double inv_T = 1.0 / static_cast<double>(period_);
-  for (std::size_t gx = 0; gx < wnx_; ++gx) {
-    const long i = i0_ + static_cast<long>(gx);
-    const double w = static_cast<double>(t - bracket_start(i, t)) * inv_T;
+  for (std::size_t gx = 0; gx < wnx_; ++gx)
+    col_w_[gx] = static_cast<double>(t - col_ta_[gx]) * inv_T;
+  for (int q = 0; q < 4; ++q) {
+    const double* __restrict a = fa_[q].data();
+    const double* __restrict b = fb_[q].data();
+    double* __restrict c = cur_[q].data();
     for (std::size_t gy = 0; gy < wny_; ++gy) {
-      const std::size_t s = slot_of(i, j0_ + static_cast<long>(gy));
-      const std::size_t k = gy * wnx_ + gx;
-      for (int q = 0; q < 4; ++q) cur_[q][k] = fa_[q][s] + w * (fb_[q][s] - fa_[q][s]);
+      const std::uint32_t r = row_slot_[gy];
+      double* __restrict crow = c + gy * wnx_;
+      for (std::size_t gx = 0; gx < wnx_; ++gx) {
+        const std::size_t s = r + col_slot_[gx];
+        crow[gx] = a[s] + col_w_[gx] * (b[s] - a[s]);
+      }
     }
   }
   valid_ = true;
   return njobs;
 }
 
+namespace {
+// Bilinear of the four fields at n points, branch-free (vectorises with gathers). Returns the
+// number of points outside the window (clamped to its edge).
+__attribute__((target_clones("avx512f", "avx2", "default")))
+std::size_t bilinear4(std::size_t n, const double* __restrict x, const double* __restrict y,
+                      double inv, double ox, double oy, int nx, int ny,
+                      const double* __restrict f0, const double* __restrict f1,
+                      const double* __restrict f2, const double* __restrict f3,
+                      double* __restrict e, double* __restrict vx, double* __restrict vy,
+                      double* __restrict vz) noexcept {
+  const double gx_max = static_cast<double>(nx - 1), gy_max = static_cast<double>(ny - 1);
+  const double ux = static_cast<double>(nx - 2), uy = static_cast<double>(ny - 2);
+  int outside = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double gu = x[i] * inv - ox;
+    double gv = y[i] * inv - oy;
+    outside += (gu < 0.0) | (gu > gx_max) | (gv < 0.0) | (gv > gy_max);
+    gu = gu < 0.0 ? 0.0 : (gu > gx_max ? gx_max : gu);
+    gv = gv < 0.0 ? 0.0 : (gv > gy_max ? gy_max : gv);
+    double cu = static_cast<double>(static_cast<int>(gu));
+    double cv = static_cast<double>(static_cast<int>(gv));
+    cu = cu < ux ? cu : ux;
+    cv = cv < uy ? cv : uy;
+    const double fu = gu - cu, fv = gv - cv;
+    const int k = static_cast<int>(cv) * nx + static_cast<int>(cu);
+    const double w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv,
+                 w11 = fu * fv;
+    e[i] = w00 * f0[k] + w10 * f0[k + 1] + w01 * f0[k + nx] + w11 * f0[k + nx + 1];
+    vx[i] = w00 * f1[k] + w10 * f1[k + 1] + w01 * f1[k + nx] + w11 * f1[k + nx + 1];
+    vy[i] = w00 * f2[k] + w10 * f2[k + 1] + w01 * f2[k + nx] + w11 * f2[k + nx + 1];
+    vz[i] = w00 * f3[k] + w10 * f3[k + 1] + w01 * f3[k + nx] + w11 * f3[k + nx + 1];
+  }
+  return static_cast<std::size_t>(outside);
+}
+// The same at n points plus the derivative of each field along the horizontal vector (ex, ey)
+// (gradient of the bilinear interpolant, dotted with e).
+__attribute__((target_clones("avx512f", "avx2", "default")))
+std::size_t bilinear4_along(std::size_t n, const double* __restrict x, const double* __restrict y,
+                            double inv, double ox, double oy, int nx, int ny, double ex, double ey,
+                            const double* __restrict f0, const double* __restrict f1,
+                            const double* __restrict f2, const double* __restrict f3,
+                            double* __restrict o0, double* __restrict o1, double* __restrict o2,
+                            double* __restrict o3, double* __restrict s0, double* __restrict s1,
+                            double* __restrict s2, double* __restrict s3) noexcept {
+  const double gx_max = static_cast<double>(nx - 1), gy_max = static_cast<double>(ny - 1);
+  const double ux = static_cast<double>(nx - 2), uy = static_cast<double>(ny - 2);
+  const double eu = ex * inv, ev = ey * inv;  // e in cells
+  int outside = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double gu = x[i] * inv - ox;
+    double gv = y[i] * inv - oy;
+    outside += (gu < 0.0) | (gu > gx_max) | (gv < 0.0) | (gv > gy_max);
+    gu = gu < 0.0 ? 0.0 : (gu > gx_max ? gx_max : gu);
+    gv = gv < 0.0 ? 0.0 : (gv > gy_max ? gy_max : gv);
+    double cu = static_cast<double>(static_cast<int>(gu));
+    double cv = static_cast<double>(static_cast<int>(gv));
+    cu = cu < ux ? cu : ux;
+    cv = cv < uy ? cv : uy;
+    const double fu = gu - cu, fv = gv - cv;
+    const int k = static_cast<int>(cv) * nx + static_cast<int>(cu);
+    const double w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv,
+                 w11 = fu * fv;
+    // d/ds = eu d/du + ev d/dv of the bilinear: weights of the four corners.
+    const double d00 = -eu * (1 - fv) - ev * (1 - fu), d10 = eu * (1 - fv) - ev * fu,
+                 d01 = -eu * fv + ev * (1 - fu), d11 = eu * fv + ev * fu;
+#define WAVECUE_BIL(f, o, sd)                                                          \
+    {                                                                                  \
+      const double a = f[k], b = f[k + 1], c = f[k + nx], d = f[k + nx + 1];           \
+      o[i] = w00 * a + w10 * b + w01 * c + w11 * d;                                    \
+      sd[i] = d00 * a + d10 * b + d01 * c + d11 * d;                                   \
+    }
+    WAVECUE_BIL(f0, o0, s0)
+    WAVECUE_BIL(f1, o1, s1)
+    WAVECUE_BIL(f2, o2, s2)
+    WAVECUE_BIL(f3, o3, s3)
+#undef WAVECUE_BIL
+  }
+  return static_cast<std::size_t>(outside);
+}
+}  // namespace
+
+std::size_t SeaLattice::interpolate_along(const SeaPoints& p, double ex, double ey,
+                                          const SeaSamples& value,
+                                          const SeaSamples& along) const noexcept {
+  return bilinear4_along(p.n, p.x_W, p.y_W, 1.0 / d_, static_cast<double>(i0_),
+                         static_cast<double>(j0_), static_cast<int>(wnx_), static_cast<int>(wny_),
+                         ex, ey, cur_[0].data(), cur_[1].data(), cur_[2].data(), cur_[3].data(),
+                         value.eta_m, value.vx_W_m_s, value.vy_W_m_s, value.vz_W_m_s, along.eta_m,
+                         along.vx_W_m_s, along.vy_W_m_s, along.vz_W_m_s);
+}
+
 std::size_t SeaLattice::interpolate(const SeaPoints& p, const SeaSamples& out) const noexcept {
+  if (out.vx_W_m_s && out.vy_W_m_s && out.vz_W_m_s && !out.deta_dx && !out.deta_dy)
+    return bilinear4(p.n, p.x_W, p.y_W, 1.0 / d_, static_cast<double>(i0_),
+                     static_cast<double>(j0_), static_cast<int>(wnx_), static_cast<int>(wny_),
+                     cur_[0].data(), cur_[1].data(), cur_[2].data(), cur_[3].data(), out.eta_m,
+                     out.vx_W_m_s, out.vy_W_m_s, out.vz_W_m_s);
   const double inv = 1.0 / d_;
   const double ox = static_cast<double>(i0_), oy = static_cast<double>(j0_);
   const double gx_max = static_cast<double>(wnx_ - 1), gy_max = static_cast<double>(wny_ - 1);
