@@ -11,3 +11,7 @@ target_link_libraries(physics_simbody_free_body PUBLIC SimTKsimbody SimTKmath Si
 wavecue_test(physics_simbody_test SOURCES simbody_reference_test.cpp
   DEPS wavecue::physics physics_simbody_free_body)
 wavecue_test(physics_maneuver_test SOURCES maneuver_test.cpp DEPS wavecue::physics)
+# physperf: fast sea sampling (SeaLattice) against the direct wave sum.
+wavecue_test(perf_sea_sampling_test SOURCES perf_sea_sampling_test.cpp
+  DEPS wavecue::physics wavecue_alloc_counter)
+target_include_directories(perf_sea_sampling_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -1,0 +1,156 @@
+// The fast sea sampling of the boat model (kAuto: SeaLattice, once per column of cubes) against
+// the direct wave sum at every cube (kDirect): forces along a wave-riding run, the 10 s
+// trajectory, and zero allocations per step. Bounds and measured figures: docs/physics.md "Speed".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "alloc_counter.hpp"
+#include "test_support.hpp"
+
+namespace wavecue::physics {
+namespace {
+
+BoatConfig brio_with(int cubes) {
+  std::ifstream f(testing::brio_path());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string y = ss.str();
+  const std::string key = "target_cubes: 549";
+  y.replace(y.find(key), key.size(), "target_cubes: " + std::to_string(cubes));
+  return load_boat_string(y, testing::brio_path());
+}
+
+GerstnerSea bench_sea() {  // the benchmark's sea: PM, Hs 1 m, Tp 5 s, 16 components
+  SeaState s;
+  s.hs_m = 1.0;
+  s.components = 16;
+  return GerstnerSea::from_state(s);
+}
+
+struct ForceDiff {
+  double dF = 0, dM = 0, F_wave = 0, M_wave = 0, dzeta_max = 0;
+};
+
+// Drives `ref` (direct) along a run; at every 5th step evaluates the forces of the same rigid
+// state and time with `fast` and compares the totals.
+ForceDiff force_difference(const Sea& sea, BoatConfig cfg, const Helm& helm, int steps) {
+  BoatConfig direct = cfg, fast = cfg;
+  direct.sea_sampling = BoatConfig::SeaSampling::kDirect;
+  fast.sea_sampling = BoatConfig::SeaSampling::kAuto;
+  BoatModel ref(direct, sea), fm(fast, sea);
+  ForceDiff d;
+  for (int i = 0; i < steps; ++i) {
+    EXPECT_TRUE(ref.step(helm, kNsPerMs).ok());
+    if (i % 5 != 0) continue;
+    const RigidState x = ref.rigid_state();
+    const time_ns t = ref.state().t;
+    ForceResult a, b;
+    ref.evaluate(x, helm, t, a);
+    fm.evaluate(x, helm, t, b);
+    EXPECT_FALSE(a.breakdown.sea_from_patch);
+    EXPECT_TRUE(b.breakdown.sea_from_patch);
+    EXPECT_EQ(b.breakdown.sea_patch_outside, 0);
+    d.dF = std::max(d.dF, (a.F_W - b.F_W).norm());
+    d.dM = std::max(d.dM, (a.M_B - b.M_B).norm());
+    // Scale: how much the waves move the forces (buoyancy + water, less their mean ~ weight).
+    const ForceBreakdown& k = a.breakdown;
+    d.F_wave = std::max(d.F_wave, (k.buoyancy.F_B + k.weight.F_B).norm());
+    d.M_wave = std::max(d.M_wave, k.buoyancy.M_B.norm());
+  }
+  return d;
+}
+
+// Bounds: the lattice's surface error is a few mm (SeaLattice test: <= 4.9 mm bound, 3.2 mm
+// measured on this sea); over the ~10 m^2 waterplane that is at most ~rho g 10 m^2 3 mm = 300 N
+// if every error had the same sign. The asserted bounds are about 2x what was measured
+// (549: 35 N, 76 N m; 4000: 28 N, 46 N m; sea state 4: printed).
+TEST(PerfSeaSampling, ForcesAgreeWithDirectAlongAWaveRidingRun549) {
+  const GerstnerSea sea = bench_sea();
+  const ForceDiff d = force_difference(sea, testing::brio(), {0.6, 0.1}, 6000);
+  std::printf("549 cubes, 6 s: max |dF| %.1f N, |dM| %.1f N m (wave-driven net buoyancy up to "
+              "%.0f N, buoyancy moment up to %.0f N m)\n",
+              d.dF, d.dM, d.F_wave, d.M_wave);
+  EXPECT_GT(d.F_wave, 2000.0);  // the sea really moves the boat
+  EXPECT_LT(d.dF, 80.0);
+  EXPECT_LT(d.dM, 160.0);
+}
+
+TEST(PerfSeaSampling, ForcesAgreeWithDirectAlongAWaveRidingRun4000) {
+  const GerstnerSea sea = bench_sea();
+  const ForceDiff d = force_difference(sea, brio_with(4000), {0.6, 0.1}, 1500);
+  std::printf("4000 cubes, 1.5 s: max |dF| %.1f N, |dM| %.1f N m (net buoyancy up to %.0f N, "
+              "moment up to %.0f N m)\n",
+              d.dF, d.dM, d.F_wave, d.M_wave);
+  EXPECT_LT(d.dF, 80.0);
+  EXPECT_LT(d.dM, 160.0);
+}
+
+// A shipped sea state (config/sea/state4.yaml: JONSWAP Hs 1.9 m, 32 components, spread).
+TEST(PerfSeaSampling, ForcesAgreeWithDirectOnSeaState4) {
+  const auto sea = load_sea_file(source_dir() + "/config/sea/state4.yaml");
+  const ForceDiff d = force_difference(*sea, testing::brio(), {0.6, 0.1}, 3000);
+  std::printf("549 cubes, state 4, 3 s: max |dF| %.1f N, |dM| %.1f N m (net buoyancy up to "
+              "%.0f N, moment up to %.0f N m)\n",
+              d.dF, d.dM, d.F_wave, d.M_wave);
+  EXPECT_GT(d.F_wave, 2000.0);
+  EXPECT_LT(d.dF, 80.0);
+  EXPECT_LT(d.dM, 160.0);
+}
+
+// 10 s under way (throttle 0.6, rudder 0.1) on the benchmark's sea: same trajectory within
+// 5 mm height, 3 cm in the plane, 0.15 deg roll, pitch and yaw (about 3x what was measured:
+// 1.5 mm, 6.5 mm, 0.05 / 0.03 / 0.02 deg).
+TEST(PerfSeaSampling, TrajectoryAgreesWithDirectOver10s) {
+  const GerstnerSea sea = bench_sea();
+  BoatConfig direct = testing::brio(), fast = testing::brio();
+  direct.sea_sampling = BoatConfig::SeaSampling::kDirect;
+  BoatModel a(direct, sea), b(fast, sea);
+  double dz = 0, dxy = 0, droll = 0, dpitch = 0, dyaw = 0, roll = 0, pitch = 0;
+  for (int i = 0; i < 10000; ++i) {
+    ASSERT_TRUE(a.step({0.6, 0.1}, kNsPerMs).ok());
+    ASSERT_TRUE(b.step({0.6, 0.1}, kNsPerMs).ok());
+    const BoatState &sa = a.state(), &sb = b.state();
+    ASSERT_TRUE(sb.forces.sea_from_patch);
+    dz = std::max(dz, std::fabs(sa.p_WB.z() - sb.p_WB.z()));
+    dxy = std::max(dxy, (sa.p_WB.head<2>() - sb.p_WB.head<2>()).norm());
+    droll = std::max(droll, std::fabs(sa.roll_rad() - sb.roll_rad()));
+    dpitch = std::max(dpitch, std::fabs(sa.pitch_rad() - sb.pitch_rad()));
+    dyaw = std::max(dyaw, std::fabs(std::remainder(sa.yaw_rad() - sb.yaw_rad(), 2 * M_PI)));
+    roll = std::max(roll, std::fabs(sa.roll_rad()));
+    pitch = std::max(pitch, std::fabs(sa.pitch_rad()));
+  }
+  std::printf("lattice vs direct over 10 s (%.1f m run): |dz| %.4f m, |dxy| %.4f m, |droll| "
+              "%.3f deg, |dpitch| %.3f deg, |dyaw| %.3f deg (roll up to %.2f, pitch %.2f deg)\n",
+              a.state().p_WB.head<2>().norm(), dz, dxy, droll * 180 / M_PI,
+              dpitch * 180 / M_PI, dyaw * 180 / M_PI, roll * 180 / M_PI, pitch * 180 / M_PI);
+  EXPECT_GT(roll, 0.5 * M_PI / 180);  // the sea does move the boat
+  EXPECT_LT(dz, 0.005);
+  EXPECT_LT(dxy, 0.03);
+  EXPECT_LT(droll, 0.15 * M_PI / 180);
+  EXPECT_LT(dpitch, 0.15 * M_PI / 180);
+  EXPECT_LT(dyaw, 0.15 * M_PI / 180);
+}
+
+// The cold-start rule and steady use: 549 cubes evaluate the reset state directly (filling the
+// lattice would cost more than half the direct sum) and use the lattice from the first step;
+// zero heap allocations per step with the lattice, including steps that move the window.
+TEST(PerfSeaSampling, LatticeStepsAllocateNothing) {
+  const GerstnerSea sea = bench_sea();
+  BoatModel b(testing::brio(), sea);
+  EXPECT_FALSE(b.state().forces.sea_from_patch);
+  ASSERT_TRUE(b.step({1.0, 0.2}, kNsPerMs).ok());
+  EXPECT_TRUE(b.state().forces.sea_from_patch);
+  testing::run(b, {1.0, 0.2}, 200);
+  test::AllocationCounter alloc;
+  ASSERT_TRUE(testing::run(b, {1.0, 0.2}, 3000));  // several m travelled, turning
+  EXPECT_EQ(alloc.allocations(), 0u);
+  EXPECT_EQ(b.state().forces.sea_patch_outside, 0);
+}
+
+}  // namespace
+}  // namespace wavecue::physics
