@@ -21,6 +21,15 @@ class ForceWorkspace {
     for (auto& e : exposed) e.assign(n, 0.0);
     for (auto& s : wind_on) s.assign(n, 1.0);
   }
+  // Per-cube arrays are in WORKSPACE order: the cubes with an exposed face first
+  // [0, n_exposed), then the interior ones (buoyancy only: no face sees air or water).
+  // perm[k] is the hull index of workspace cube k.
+  std::vector<std::uint32_t> perm;
+  std::size_t n_exposed = 0;
+  std::size_t helix_k = 0;              // workspace index of the helix cube
+  std::vector<std::uint8_t> faces;      // exposed-face bits, workspace order
+  std::vector<double> infl;             // hull inflation, workspace order (copied when changed)
+  bool infl_dirty = true;
   std::vector<double> cx, cy, cz;       // cube centres relative to the CoM, B
   std::vector<double> xw, yw, zw;       // cube centres in W (this evaluation)
   std::vector<double> eta, svx, svy, svz;  // sea samples
@@ -47,6 +56,7 @@ class ForceWorkspace {
   std::vector<std::uint32_t> col_start, col_cube;
   std::vector<double> col_dz, col_cx, col_cy, col_cz, col_xw, col_yw;
   std::array<std::vector<double>, 4> col_f, col_s;  // eta, vx, vy, vz and d/dz_B of each
+  bool per_column = false;  // else the lattice is interpolated at every cube
 };
 
 namespace {
@@ -58,7 +68,7 @@ namespace {
 constexpr double kLatticeSpaceTolM = 0.003;
 constexpr double kLatticeMinSpacingM = 0.1;
 constexpr double kLatticeMaxSpacingM = 1.0;
-constexpr int kLatticeGroups = 20;
+constexpr int kLatticeGroups = 32;
 
 double lattice_spacing_for(const Sea& sea) noexcept {
   double ak2 = 0.0;
@@ -250,6 +260,61 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
   o.Fax = Fax; o.Fay = Fay; o.Faz = Faz; o.Max = Max; o.May = May; o.Maz = Maz;
 }
 
+// Interior cubes: buoyancy only (volume and first moment from the waterline table), added to
+// the sums in o. Same arithmetic as cube_forces' P[0..3], chunked the same way.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void cube_buoyancy(std::size_t n, const double* __restrict cxp, const double* __restrict cyp,
+                   const double* __restrict czp, const double* __restrict zw,
+                   const double* __restrict eta, const double* __restrict infl,
+                   const double* __restrict tab, double h_max, double inv_dh, double kk, int K,
+                   KernelOut& o) noexcept {
+  constexpr int C = WaterlineTable::kCols;
+  constexpr std::size_t kChunk = 128;
+  alignas(64) double P[4][kChunk];
+  double acc[4] = {};
+  double depth_sum = 0.0;
+  for (std::size_t b0 = 0; b0 < n; b0 += kChunk) {
+    const std::size_t m = n - b0 < kChunk ? n - b0 : kChunk;
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t i = b0 + q;
+      const double depth = zw[i] + eta[i];
+      depth_sum += depth;
+      double s = (depth + h_max) * inv_dh;
+      s = s > 0.0 ? (s < kk ? s : kk) : 0.0;
+      int j = static_cast<int>(s);
+      j = j < K ? j : K - 1;
+      const double t = s - static_cast<double>(j);
+      const double* r0 = tab + j * C;
+      const double tv = r0[0] + t * (r0[C] - r0[0]);
+      const double tm1 = r0[1] + t * (r0[C + 1] - r0[1]);
+      const double tm2 = r0[2] + t * (r0[C + 2] - r0[2]);
+      const double tm3 = r0[3] + t * (r0[C + 3] - r0[3]);
+      const double ws = infl[i];
+      P[0][q] = tv * ws;
+      P[1][q] = (cxp[i] * tv + tm1) * ws;
+      P[2][q] = (cyp[i] * tv + tm2) * ws;
+      P[3][q] = (czp[i] * tv + tm3) * ws;
+    }
+    for (int k = 0; k < 4; ++k) {
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+      std::size_t q = 0;
+      for (; q + 4 <= m; q += 4) {
+        s0 += P[k][q];
+        s1 += P[k][q + 1];
+        s2 += P[k][q + 2];
+        s3 += P[k][q + 3];
+      }
+      for (; q < m; ++q) s0 += P[k][q];
+      acc[k] += (s0 + s1) + (s2 + s3);
+    }
+  }
+  o.sumV += acc[0];
+  o.sSx += acc[1];
+  o.sSy += acc[2];
+  o.sSz += acc[3];
+  o.depth_sum += depth_sum;
+}
+
 // Pass 1: cube centres in W.
 __attribute__((target_clones("avx512f", "avx2", "default")))
 void cube_centres_W(std::size_t n, const double* __restrict cx, const double* __restrict cy,
@@ -306,12 +371,26 @@ BoatModel::BoatModel(BoatConfig config, const Sea& sea)
   w.I_B_inv = w.I_B.inverse();
   if (!w.I_B_inv.allFinite() || !(w.I_B.determinant() > 0.0))
     throw std::invalid_argument(cfg_.file + ": singular inertia");
-  for (std::size_t i = 0; i < n; ++i) {
-    w.cx[i] = c.x_B()[i] - w.p_BCm.x();
-    w.cy[i] = c.y_B()[i] - w.p_BCm.y();
-    w.cz[i] = c.z_B()[i] - w.p_BCm.z();
-    for (int f = 0; f < 6; ++f) w.exposed[f][i] = (c.exposed_faces()[i] & (1u << f)) ? 1.0 : 0.0;
+  // Workspace order: exposed cubes, then interior cubes (each group in hull order).
+  std::vector<std::uint32_t> inv(n);
+  w.perm.reserve(n);
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < n; ++i)
+      if ((c.exposed_faces()[i] != 0) == (pass == 0)) w.perm.push_back(static_cast<std::uint32_t>(i));
+  w.n_exposed = 0;
+  w.faces.resize(n);
+  w.infl.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = w.perm[k];
+    inv[i] = static_cast<std::uint32_t>(k);
+    w.n_exposed += c.exposed_faces()[i] != 0 ? 1u : 0u;
+    w.faces[k] = c.exposed_faces()[i];
+    w.cx[k] = c.x_B()[i] - w.p_BCm.x();
+    w.cy[k] = c.y_B()[i] - w.p_BCm.y();
+    w.cz[k] = c.z_B()[i] - w.p_BCm.z();
+    for (int f = 0; f < 6; ++f) w.exposed[f][k] = (c.exposed_faces()[i] & (1u << f)) ? 1.0 : 0.0;
   }
+  w.helix_k = inv[c.helix_cube()];
   // Sea patch: covers the horizontal footprint of the cube centres at any attitude (a point at
   // (cx, cy, cz) from the CoM lands within |cx| + |cz| along the heading, |cy| + |cz| across,
   // for any roll and pitch), plus one spacing for the boat's travel between refreshes.
@@ -369,10 +448,10 @@ BoatModel::BoatModel(BoatConfig config, const Sea& sea)
         const std::uint32_t i = order[k];
         if (k == 0 || ijk[i][0] != ijk[order[k - 1]][0] || ijk[i][1] != ijk[order[k - 1]][1]) {
           w.col_start.push_back(static_cast<std::uint32_t>(k));
-          w.col_cx.push_back(w.cx[i]);
-          w.col_cy.push_back(w.cy[i]);
+          w.col_cx.push_back(w.cx[inv[i]]);
+          w.col_cy.push_back(w.cy[inv[i]]);
         }
-        w.col_cube.push_back(i);
+        w.col_cube.push_back(inv[i]);  // workspace index
       }
       w.col_start.push_back(static_cast<std::uint32_t>(n));
       const std::size_t nc = w.col_cx.size();
@@ -389,6 +468,8 @@ BoatModel::BoatModel(BoatConfig config, const Sea& sea)
       w.col_yw.resize(nc);
       for (auto& f : w.col_f) f.resize(nc);
       for (auto& f : w.col_s) f.resize(nc);
+      // Per column only pays when columns hold at least two cubes on average.
+      w.per_column = n >= 2 * nc;
     }
   }
   reset();
@@ -442,9 +523,11 @@ void BoatModel::set_swell(const Eigen::Vector3d& v) noexcept {
 }
 void BoatModel::set_deflated(std::size_t cube, bool deflated) noexcept {
   cfg_.hull.set_deflated(cube, deflated);
+  ws_->infl_dirty = true;
 }
 void BoatModel::set_region_inflation(std::uint8_t region, double fraction) noexcept {
   if (std::isfinite(fraction)) cfg_.hull.set_region_inflation(region, fraction);
+  ws_->infl_dirty = true;
 }
 void BoatModel::set_obstacles(const Obstacle* o, std::size_t count) noexcept {
   n_obstacles_ = std::min(count, kMaxObstacles);
@@ -492,7 +575,10 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
     } else {
       w.lattice->update(*sea_, c_W.x() - h_W.x(), c_W.x() + h_W.x(), c_W.y() - h_W.y(),
                         c_W.y() + h_W.y(), t);
-      if (w.lattice->valid()) {
+      if (w.lattice->valid() && !w.per_column) {
+        patch_outside = static_cast<int>(w.lattice->interpolate(pts, smp));
+        from_grid = true;
+      } else if (w.lattice->valid()) {
         // Once per column (mid point), then linear along the column axis z_B, whose
         // horizontal part in W is (R02, R12) per metre.
         const std::size_t nc = w.col_cx.size();
@@ -548,7 +634,7 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
       const Eigen::Vector3d c(w.xw[i], w.yw[i], w.zw[i]);
       for (int f = 0; f < 6; ++f) {
         double on = 1.0;
-        if (cubes.exposed_faces()[i] & (1u << f)) {
+        if (w.faces[i] & (1u << f)) {
           const double sgn = (f & 1) ? -1.0 : 1.0;
           const Eigen::Vector3d d = sgn * R.col(f >> 1);
           const Eigen::Vector3d o = c + 0.5 * a * d;
@@ -580,7 +666,11 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   in.n = n;
   in.cx = w.cx.data(); in.cy = w.cy.data(); in.cz = w.cz.data(); in.zw = w.zw.data();
   in.eta = w.eta.data(); in.svx = w.svx.data(); in.svy = w.svy.data(); in.svz = w.svz.data();
-  in.infl = cubes.inflation().data();
+  if (w.infl_dirty) {  // inflation changed (set_deflated / set_region_inflation): re-copy
+    for (std::size_t k = 0; k < n; ++k) w.infl[k] = cubes.inflation()[w.perm[k]];
+    w.infl_dirty = false;
+  }
+  in.infl = w.infl.data();
   for (int f = 0; f < 6; ++f) {
     in.e[f] = w.exposed[f].data();
     in.won[f] = w.wind_on[f].data();
@@ -602,15 +692,24 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   in.sin_t0 = std::sin(P.planing_angle_rad);
   in.v0 = P.water_linear_speed_m_s;
   in.a2 = a2;
+  // Exposed cubes: the full kernel; interior cubes: buoyancy only (their drag, lift and wind
+  // terms are exactly zero: every face factor is 0).
   KernelOut k;
+  in.n = w.n_exposed;
   cube_forces(in, k);
+  if (w.n_exposed < n) {
+    const std::size_t o = w.n_exposed;
+    cube_buoyancy(n - o, w.cx.data() + o, w.cy.data() + o, w.cz.data() + o, w.zw.data() + o,
+                  w.eta.data() + o, w.infl.data() + o, in.tab, in.h_max, in.inv_dh, in.kk, in.K,
+                  k);
+  }
   const double sumV = k.sumV;
   const Eigen::Vector3d sumS(k.sSx, k.sSy, k.sSz);
   const Eigen::Vector3d Fw(k.Fwx, k.Fwy, k.Fwz), Mw(k.Mwx, k.Mwy, k.Mwz);
   const Eigen::Vector3d Fl(0.0, 0.0, k.Flz), Ml(k.Mlx, k.Mly, 0.0);
   const Eigen::Vector3d Fa(k.Fax, k.Fay, k.Faz), Ma(k.Max, k.May, k.Maz);
   const double depth_sum = k.depth_sum;
-  const std::size_t helix = cubes.helix_cube();
+  const std::size_t helix = w.helix_k;
   double helix_tab[WaterlineTable::kCols];
   w.table.lookup(w.zw[helix] + w.eta[helix], helix_tab);
   const double helix_V = helix_tab[0];
