@@ -7,3 +7,8 @@ endif()
 wavecue_library(certify SOURCES certify.cpp
   DEPS wavecue::safety wavecue::cueing wavecue::kinematics wavecue::physics wavecue::platsim wavecue::config wavecue::core
        nlohmann_json::nlohmann_json)
+# tests/platsim (model + the battery's force check) is not in tests/CMakeLists.txt's list yet:
+# added here, once both libraries exist (its CMakeLists guards against a second add).
+if(NOT TARGET platsim_test AND EXISTS ${PROJECT_SOURCE_DIR}/tests/platsim/CMakeLists.txt)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/platsim ${CMAKE_BINARY_DIR}/tests/platsim_from_src)
+endif()

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -23,6 +24,7 @@
 #include "wavecue/physics/boat.hpp"
 #include "wavecue/physics/maneuver.hpp"
 #include "wavecue/physics/sea.hpp"
+#include "wavecue/platsim/platform_model.hpp"
 #include "wavecue/safety/monitor.hpp"
 #include "wavecue/safety/safety_config.hpp"
 #include "wavecue/safety/safety_layer.hpp"
@@ -60,6 +62,9 @@ struct Scenario {
   double wind_m_s = 0, wind_toward_deg = 0;
   double helm_start_s = 0, bang_period_s = 4, bang_throttle = 1;
   std::vector<std::array<double, 3>> helm_table;  // t_s, throttle, rudder_rad (held)
+  // actuator force check (platform model)
+  bool forces = false;
+  double force_limit_N = -1;  // < 0: the dynamics file's legs.force_limit_N
 };
 
 // Settle time at zero helm that run_maneuver() spends before its recorded part starts
@@ -140,6 +145,11 @@ Scenario load_scenario(const std::string& path) {
       fs_.leg = static_cast<int>(f.integer_or("leg", 0, 0, 5));
       s.faults.push_back(fs_);
     }
+  }
+  if (auto f = root.child_opt("forces")) {
+    s.forces = f->boolean_or("check", true);
+    s.force_limit_N = f->number_or("limit_N", -1.0, -1.0, 1e6);
+    if (s.force_limit_N >= 0 && s.force_limit_N < 1) f->fail("limit_N", "must be >= 1 N (or omitted)");
   }
   if (auto e = root.child_opt("expect")) {
     s.expect_fault = e->text_or("fault", "");
@@ -260,9 +270,60 @@ struct PhysicsDriver {
   std::int64_t k_ = 0;  // program steps taken
 };
 
+// Replays the emitted legs through the platform model (platsim): per-leg force rows, the
+// <scenario>_forces.csv, and the model's pose against the emitted pose.
+void check_forces(const Scenario& sc, const kinematics::PlatformConfig& pf, const platsim::DynamicsConfig& dyn0,
+                  const std::vector<LegLengths>& legs, const std::vector<PlatformPose>& poses, double T,
+                  const std::string& report_dir, ScenarioResult& res) {
+  platsim::DynamicsConfig dyn = dyn0;
+  if (sc.force_limit_N > 0) {
+    dyn.force_limit_N = sc.force_limit_N;
+    dyn.force_limit_source = "scenario " + sc.file + " forces.limit_N";
+  }
+  res.forces_checked = true;
+  res.force_limit_N = dyn.force_limit_N;
+  res.force_limit_source = dyn.force_limit_source;
+  res.forces_csv = report_dir + "/" + sc.name + "_forces.csv";
+  std::FILE* f = std::fopen(res.forces_csv.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + res.forces_csv);
+  std::fprintf(f, "t_s,f0_N,f1_N,f2_N,f3_N,f4_N,f5_N,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"
+                  "head_fx_m_s2,head_fy_m_s2,head_fz_m_s2,loop_error_m,pose_error_m,ok\n");
+  platsim::PlatformModel model(pf, dyn);
+  const double g = dyn.gravity_m_s2;
+  const auto w0 = std::chrono::steady_clock::now();
+  const platsim::ForceSummary sum = platsim::replay_legs(model, legs, T, [&](std::size_t k, const platsim::PlatsimSample& x) {
+    const PlatformPose& q = poses[k];
+    const double ep = std::hypot(x.pose.x_m - q.x_m, x.pose.y_m - q.y_m, x.pose.z_m - q.z_m);
+    const double ea = std::max({std::fabs(x.pose.roll_rad - q.roll_rad), std::fabs(x.pose.pitch_rad - q.pitch_rad),
+                                std::fabs(x.pose.yaw_rad - q.yaw_rad)});
+    if (x.ok) {
+      res.platsim_pose_error_m = std::max(res.platsim_pose_error_m, ep);
+      res.platsim_pose_error_deg = std::max(res.platsim_pose_error_deg, rad_to_deg(ea));
+      res.platsim_head_f_dev_m_s2 =
+          std::max(res.platsim_head_f_dev_m_s2, (x.f_S_P - Eigen::Vector3d(0, 0, -g)).norm());
+    }
+    std::fprintf(f, "%.6f", static_cast<double>(k) * T);
+    for (double v : x.force_N) std::fprintf(f, ",%.3f", v);
+    for (double v : x.pose.as_array()) std::fprintf(f, ",%.9g", v);
+    std::fprintf(f, ",%.5f,%.5f,%.5f,%.3g,%.3g,%d\n", x.f_S_P.x(), x.f_S_P.y(), x.f_S_P.z(), x.loop_error_m, ep,
+                 x.ok ? 1 : 0);
+  });
+  std::fclose(f);
+  res.platsim_us_per_step = 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count() /
+                            static_cast<double>(std::max<std::size_t>(1, legs.size()));
+  res.leg_force_max_abs_N = sum.max_abs_N;
+  res.leg_force_min_N = sum.min_N;
+  res.leg_force_max_N = sum.max_N;
+  res.leg_force_t_max_s = sum.t_of_max_abs_s;
+  res.force_samples_over_limit = sum.samples_over_limit;
+  res.platsim_failed_steps = sum.failed_steps;
+  res.platsim_loop_error_m = sum.max_loop_error_m;
+}
+
 ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
                        const kinematics::Stewart& kin, const SafetyConfig& cfg,
-                       const cueing::CueingConfig& ccfg, const std::string& report_dir) {
+                       const cueing::CueingConfig& ccfg, const std::string& report_dir,
+                       const platsim::DynamicsConfig* dyn) {
   const auto wall0 = std::chrono::steady_clock::now();
   ScenarioResult res;
   res.name = sc.name;
@@ -309,6 +370,12 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
   bool engaged_cmd = false, parked_cmd = false, estop_done = false;
   std::size_t corpus_off = 0;
   int corpus_rep = 0;
+  std::vector<LegLengths> leg_log;      // for the force check (platform model), after the run
+  std::vector<PlatformPose> pose_log;
+  if (dyn) {
+    leg_log.reserve(static_cast<std::size_t>(n_cycles));
+    pose_log.reserve(static_cast<std::size_t>(n_cycles));
+  }
   for (std::int64_t k = 0; k < n_cycles; ++k) {
     const double t = static_cast<double>(k) * T;
     in.now = static_cast<time_ns>(k) * cfg.period_ns + kNsPerS;
@@ -372,6 +439,10 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
     hist[static_cast<std::size_t>(k % kHistory)] = o.legs_m;
     seen |= o.latched_faults;
     mon.observe(o);
+    if (dyn) {
+      leg_log.push_back(o.legs_m);
+      pose_log.push_back(o.pose);
+    }
     std::fprintf(csv, "%.6f,%s,%s,%d", t, to_string(o.state), to_string(o.drive), o.span_start ? 1 : 0);
     for (double v : o.pose.as_array()) std::fprintf(csv, ",%.17g", v);
     for (double v : o.legs_m) std::fprintf(csv, ",%.17g", v);
@@ -431,6 +502,12 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
     add("joint cone margin (min)", "deg", 0.0, rad_to_deg(p.min_cone_margin_rad), true);
     add("leg-leg clearance margin (min)", "m", 0.0, p.min_clearance_m, true);
   }
+  if (dyn && leg_log.size() >= 3) {
+    check_forces(sc, pf, *dyn, leg_log, pose_log, T, report_dir, res);
+    for (int i = 0; i < kLegCount; ++i)
+      add("leg " + std::to_string(i) + " |force| (platform model)", "N", res.force_limit_N, res.leg_force_max_abs_N[i]);
+    add("platform model failed steps", "steps", 0.0, static_cast<double>(res.platsim_failed_steps));
+  }
   res.pass = res.violations == 0;
   for (const auto& r : res.rows) res.pass = res.pass && r.pass;
   if (!sc.expect_fault.empty()) {
@@ -451,10 +528,23 @@ ScenarioResult run_one(const Scenario& sc, const kinematics::PlatformConfig& pf,
 
 }  // namespace
 
+BatteryOptions BatteryOptions::from_environment() {
+  BatteryOptions o;
+  if (const char* e = std::getenv("WAVECUE_CERTIFY_FORCES"); e && *e) {
+    const std::string v = e;
+    if (v == "all") o.forces = ForceCheck::kAll;
+    else if (v == "none") o.forces = ForceCheck::kNone;
+    else if (v != "scenario")
+      throw std::runtime_error("WAVECUE_CERTIFY_FORCES=" + v + ": expected all, none or scenario");
+  }
+  return o;
+}
+
 std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const std::string& report_dir,
                                         const std::string& platform_file,
                                         const std::string& safety_file,
-                                        const std::string& cueing_file) {
+                                        const std::string& cueing_file,
+                                        const BatteryOptions& options) {
   const auto pf = kinematics::load_platform_config(platform_file);
   const kinematics::Stewart kin(pf);
   const SafetyConfig cfg = load_safety_file(safety_file, pf);
@@ -468,8 +558,18 @@ std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const 
   fs::create_directories(report_dir);
   std::vector<Scenario> scs;
   for (const auto& f : files) scs.push_back(load_scenario(f));  // all validated before running
+  // The platform model's dynamics, loaded (validated) only if some scenario checks forces.
+  bool any_forces = options.forces == ForceCheck::kAll;
+  for (const auto& s : scs) any_forces = any_forces || (options.forces == ForceCheck::kScenario && s.forces);
+  platsim::DynamicsConfig dyn;
+  if (any_forces)
+    dyn = platsim::load_dynamics_config(options.dynamics_file.empty() ? platsim::default_dynamics_config_path()
+                                                                       : options.dynamics_file);
   std::vector<ScenarioResult> out;
-  for (const auto& s : scs) out.push_back(run_one(s, pf, kin, cfg, ccfg, report_dir));
+  for (const auto& s : scs) {
+    const bool f = options.forces == ForceCheck::kAll || (options.forces == ForceCheck::kScenario && s.forces);
+    out.push_back(run_one(s, pf, kin, cfg, ccfg, report_dir, f ? &dyn : nullptr));
+  }
 
   // JSON and Markdown.
   nlohmann::json j;
@@ -499,6 +599,21 @@ std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const 
       s["physics"] = {{"setup", r.physics_desc}, {"refused_steps", r.physics_refused},
                       {"replay_error_m", r.replay_error_m}, {"boat_peak_speed_kn", r.boat_peak_speed_kn},
                       {"boat_peak_roll_deg", r.boat_peak_roll_deg}, {"boat_peak_pitch_deg", r.boat_peak_pitch_deg}};
+    }
+    if (r.forces_checked) {
+      nlohmann::json legs = nlohmann::json::array();
+      for (int i = 0; i < kLegCount; ++i)
+        legs.push_back({{"leg", i}, {"max_abs_N", r.leg_force_max_abs_N[i]}, {"min_N", r.leg_force_min_N[i]},
+                        {"max_N", r.leg_force_max_N[i]}, {"t_of_max_abs_s", r.leg_force_t_max_s[i]}});
+      s["forces"] = {{"csv", fs::path(r.forces_csv).filename().string()}, {"limit_N", r.force_limit_N},
+                     {"limit_source", r.force_limit_source}, {"legs", legs},
+                     {"samples_over_limit", r.force_samples_over_limit},
+                     {"model_failed_steps", r.platsim_failed_steps},
+                     {"model_loop_error_m", r.platsim_loop_error_m},
+                     {"model_pose_vs_emitted_m", r.platsim_pose_error_m},
+                     {"model_pose_vs_emitted_deg", r.platsim_pose_error_deg},
+                     {"head_specific_force_max_deviation_m_s2", r.platsim_head_f_dev_m_s2},
+                     {"model_us_per_cycle", r.platsim_us_per_step}};
     }
     for (const auto& row : r.rows)
       s["limits"].push_back({{"quantity", row.quantity}, {"unit", row.unit}, {"limit", row.limit},
@@ -535,6 +650,14 @@ std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir, const 
          << " deg; refused steps " << r.physics_refused
          << (r.replay_error_m >= 0 ? "; autopilot replay deviation " + fmt(r.replay_error_m, 2) + " m" : std::string())
          << "\n\n";
+    if (r.forces_checked) {
+      md << "Actuator forces (platform model, `" << fs::path(r.forces_csv).filename().string() << "`): max |force| per leg";
+      for (int i = 0; i < kLegCount; ++i) md << (i ? ", " : " ") << fmt(r.leg_force_max_abs_N[i], 5);
+      md << " N against " << fmt(r.force_limit_N, 5) << " N (" << r.force_limit_source << "); "
+         << r.force_samples_over_limit << " cycle-legs over the limit; model pose vs emitted "
+         << fmt(r.platsim_pose_error_m, 2) << " m / " << fmt(r.platsim_pose_error_deg, 2) << " deg; loop closure "
+         << fmt(r.platsim_loop_error_m, 2) << " m; " << fmt(r.platsim_us_per_step, 3) << " us per cycle\n\n";
+    }
     if (r.violations) md << "Monitor violations: " << r.violations << ", first: " << r.first_violation << "\n\n";
     md << "| limit | unit | limit | largest reached | margin | |\n|---|---|---|---|---|---|\n";
     for (const auto& row : r.rows)

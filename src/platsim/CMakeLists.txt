@@ -12,7 +12,3 @@ wavecue_library(platsim SOURCES dynamics_config.cpp platform_model.cpp
   DEPS wavecue::kinematics wavecue::config wavecue::core Eigen3::Eigen)
 target_link_libraries(wavecue_platsim PRIVATE wavecue_platsim_simbody)
 target_compile_definitions(wavecue_platsim PRIVATE WAVECUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Tests: tests/platsim (until `platsim` is in tests/CMakeLists.txt's list; guarded there).
-if(EXISTS ${PROJECT_SOURCE_DIR}/tests/platsim/CMakeLists.txt)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/platsim ${CMAKE_BINARY_DIR}/tests/platsim_from_src)
-endif()

@@ -13,6 +13,15 @@
 //   sine       per-axis amplitude (SI) and frequency straight to the safety layer
 //   steps      a list of poses, each held for hold_s
 //   corpus     a libFuzzer input file (tests/fuzz/safety_fuzz.cpp format) replayed
+// Actuator forces (`forces:` block, or every scenario with BatteryOptions::forces = kAll): the
+// emitted leg lengths of every cycle are replayed afterwards through the platform's Simbody model
+// (src/platsim, docs/platsim.md; config/platform/dynamics.yaml), which gives each actuator's force
+// and the pose the legs really produce. Adds one limit row per leg ("leg i |force| (platform
+// model)", limit legs.force_limit_N or the scenario's `forces.limit_N`), a row for model steps
+// that failed, `forces` in summary.json and <report>/<scenario>_forces.csv (every cycle: leg
+// forces, model pose, specific force at the head, loop-closure and pose errors). Off by default:
+// the model costs ~0.7 ms of CPU per cycle (docs/platsim.md), i.e. ~8 min for the whole battery.
+//   forces: {check: true, limit_N: 4000}      (both optional; the block alone turns it on)
 // Faults (`faults:` list): stale, overrun, estop, feedback_lost, drive_fault, nan, each over a
 // time window; `expect:` optionally names the fault that must latch and the final state.
 //   physics    the boat model (config/boat/*.yaml) on a sea (config/sea/*.yaml or sea_state
@@ -26,6 +35,7 @@
 //              non-finite state, blow-up) gives no new cue: the sequence number stays, so the
 //              safety layer sees stale input, never a NaN cue. Fault `helm_nan` injects that.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -58,6 +68,29 @@ struct ScenarioResult {
   std::uint64_t physics_refused = 0;  // boat steps refused (NaN/blow-up): fed as stale input
   double replay_error_m = -1;      // largest |replayed - autopilot| position (manoeuvre helm)
   double boat_peak_speed_kn = 0, boat_peak_roll_deg = 0, boat_peak_pitch_deg = 0;
+  // actuator forces through the platform model (only if forces_checked)
+  bool forces_checked = false;
+  std::string forces_csv;
+  double force_limit_N = 0;
+  std::string force_limit_source;
+  std::array<double, 6> leg_force_max_abs_N{}, leg_force_min_N{}, leg_force_max_N{};
+  std::array<double, 6> leg_force_t_max_s{};         // time of each leg's max |force|
+  std::uint64_t force_samples_over_limit = 0;        // (cycle, leg) pairs above the limit
+  std::uint64_t platsim_failed_steps = 0;
+  double platsim_loop_error_m = 0;                   // largest loop-closure error of the model
+  double platsim_pose_error_m = 0, platsim_pose_error_deg = 0;  // model pose vs emitted pose
+  double platsim_head_f_dev_m_s2 = 0;                // max |f_head - (0,0,-g)| the model produces
+  double platsim_us_per_step = 0;                    // wall time of the replay per cycle
+};
+
+/// Which scenarios get the actuator force check.
+enum class ForceCheck { kScenario, kAll, kNone };  // kScenario: those with a `forces:` block
+struct BatteryOptions {
+  ForceCheck forces = ForceCheck::kScenario;
+  std::string dynamics_file;  // empty: platsim::default_dynamics_config_path()
+  /// kScenario unless $WAVECUE_CERTIFY_FORCES is "all" or "none" (until `wavecue certify` has
+  /// a flag for it).
+  static BatteryOptions from_environment();
 };
 
 /// Runs every *.yaml in `scenarios_dir` (sorted), writes the report into `report_dir`.
@@ -66,6 +99,7 @@ std::vector<ScenarioResult> run_battery(const std::string& scenarios_dir,
                                         const std::string& report_dir,
                                         const std::string& platform_file,
                                         const std::string& safety_file,
-                                        const std::string& cueing_file);
+                                        const std::string& cueing_file,
+                                        const BatteryOptions& options = BatteryOptions::from_environment());
 
 }  // namespace wavecue::certify
