@@ -20,6 +20,9 @@
 //   w_h      = C_r * w_e * gear     (gear = +1 forward, -1 reverse)               (12)
 //   eta      = efficiency(|w_h|)                                                  (13)
 //   F_prop   = -eta * |w_h| * C_a * d * gear * (reverse factor if gear < 0)       (14)
+//   engine trim phi (an addition): F_prop is turned by phi about y_B, (F_x, F_y, 0) ->
+//              (F_x cos phi, F_y, F_x sin phi): trimmed out (phi > 0) the thrust also pushes
+//              the transom down, a bow-up moment F_x (|x_p| sin phi + z_p cos phi) about the CoM.
 //
 // Units: everything here is SI (rad/s, N m, kg m^2, N s/rad). Table 2 gives the tables in rpm;
 // the loader converts. Which reading of Table 2's units was taken, and why, is in
@@ -60,6 +63,7 @@ struct EngineParams {
   double advance_N_s_rad = 18.14;    // C_a, thrust per rad/s of helix speed
   double reverse_factor = 0.6;       // thrust factor in reverse gear
   double neutral_band = 0.02;        // |T| below this: gear in neutral, no thrust
+  double thrust_trim_rad = 0.0;      // engine trim phi: thrust line tilted from +x_B to +z_B
 };
 
 /// dw_e/dt for engine speed w (rad/s) at throttle T in [-1, 1]. noexcept, branch-light.

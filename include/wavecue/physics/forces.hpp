@@ -21,10 +21,29 @@
 //                 F_f = 1/2 rho_w C_w,k A_f^sub |u.n_f| (|u.n_f| + v0) (-n_f)  if u . n_f < 0  (6)
 //                 (v0 = 0 is the paper; v0 > 0 adds a linear part that stands for wave-radiation
 //                 damping, which a quadratic drag lacks at small speeds: the boat settles)
-//   planing lift  (addition, see docs) on submerged bottom faces (n_f = +z_B):
-//                 F = 1/2 rho_w C_L A_f^sub |u_t| (-u_z + sin(tau0) |u_t|)_+ (-z_B),
-//                 u_t = (u_x, u_y); tau0 stands for the angle of attack the voxel stairs lose
-//                 (bow rise and rocker are flat steps in a lattice)
+//   planing lift  (addition, docs/physics.md "Planing") on each submerged bottom face (+z_B),
+//                 read as the piece of the V bottom it stands for: a panel of deadrise b with
+//                 normal n = (0, s sin b, cos b), s = +1 starboard / -1 port of the CoM:
+//                 w = -u . n + sin(tau0) |u_t|              (inflow through the panel)
+//                 L = 1/2 rho_w C_L A_+z^sub |u_t| w_+,     F = -n L       (7)
+//                 u_t = (u_x, u_y). Running straight, w = V sin(trim) cos b: lift ~ trim. In
+//                 a turn the stern slides out (u_y into the outer side): the outer half of the
+//                 V meets more flow, lifts more, and the boat banks INTO the turn; the side
+//                 components (+-sin b) cancel when running straight and add to the hull's
+//                 side force in a turn. tau0: a built-in angle of attack (0 here).
+//   step lift     the lattice turns a bottom that rises forward (forefoot, bow) into steps: a
+//                 wetted front face (+x) of a cube whose bottom face (+z) is also exposed stands
+//                 for the slope tan(alpha) = A_+x / A_+z of that surface, whose inflow adds
+//                 -u_x tan(alpha) to w. Summed over a step, its lift is
+//                 L_s = 1/2 rho_w C_L k_s A_+x^sub |u_t| (-u_x)_+   (-z_B)        (8)
+//                 (k_s = planing_step_lift). The sum of A_+x over a slope is tan(alpha) times
+//                 its plan area for any cube size. It acts at the bow, ahead of the CoM: this
+//                 is what raises the bow on the way over the hump; once planing, the bow is
+//                 out of the water and it fades, so the trim falls with speed.
+//   friction      skin friction on each submerged bottom face, along the flow past it:
+//                 F = 1/2 rho_w C_f A_+z^sub |u_t| (u_x, u_y, 0) at the face centre   (9)
+//                 (the paper's drag is normal to faces only; a planing hull's drag is mostly
+//                 friction and induced drag, L tan(trim), which (7) gives by acting along -n).
 //   propeller     engine.hpp (14), at the helix cube, times its submerged fraction.
 // A_f^air = exposed(f) (a^2 - A_f^sub). k = axis of f. The drag of eqs. 4 and 6 is taken on
 // the face-normal component of the apparent velocity: a face is a flat plate that resists
@@ -58,6 +77,9 @@ struct ForceParams {
   double planing_lift = 0.0;        // C_L of the planing-lift addition (0 = paper only)
   double water_linear_speed_m_s = 0.0;  // v0: water drag ~ u(|u| + v0) (linear damping)
   double planing_angle_rad = 0.0;   // built-in angle of attack of the bottom (rocker, V)
+  double planing_deadrise_rad = 0.0;  // b of (7): the V the bottom faces stand for (0: flat)
+  double planing_step_lift = 0.0;   // k_s of (8): lift of the front faces of bottom steps
+  double bottom_friction = 0.0;     // C_f of (9): skin friction of the wetted bottom (0: none)
   int table_intervals = 16;         // per-step V(h), S(h), A_f(h) table resolution
   double shadow_range_m = 50.0;     // rays for wind shadow reach this far
 };

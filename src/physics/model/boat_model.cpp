@@ -116,11 +116,12 @@ struct KernelIn {
   double swlx, swly, swlz;               // swell (current), W
   double windx, windy, windz;            // wind, B
   double cwx, cwy, cwz, cax, cay, caz, cl, sin_t0, v0, a2;
+  double cos_b, sin_b, y0, cls, cf, half_a;  // planing: deadrise, CoM y, step lift, friction
 };
 struct KernelOut {
   double sumV = 0, sSx = 0, sSy = 0, sSz = 0, depth_sum = 0;
   double Fwx = 0, Fwy = 0, Fwz = 0, Mwx = 0, Mwy = 0, Mwz = 0;
-  double Flz = 0, Mlx = 0, Mly = 0;
+  double Flz = 0, Mlx = 0, Mly = 0, Fly = 0, Mlz = 0;
   double Fax = 0, Fay = 0, Faz = 0, Max = 0, May = 0, Maz = 0;
 };
 
@@ -150,7 +151,9 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
   const double wx = in.windx, wy = in.windy, wz = in.windz;
   const double cwx = in.cwx, cwy = in.cwy, cwz = in.cwz, cax = in.cax, cay = in.cay, caz = in.caz;
   const double cl = in.cl, sin_t0 = in.sin_t0, v0 = in.v0, a2 = in.a2;
-  constexpr int kQ = 19;  // per-cube quantities summed (volume, moment, forces, moments)
+  const double cos_b = in.cos_b, sin_b = in.sin_b, y0 = in.y0, cls = in.cls, cf = in.cf,
+               half_a = in.half_a;
+  constexpr int kQ = 21;  // per-cube quantities summed (volume, moment, forces, moments)
   double acc[kQ] = {};
   double depth_sum = 0.0;
   const std::size_t n = in.n;
@@ -204,10 +207,19 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
     const double fwx = -cwx * (Ap0 * nx * (nx - v0) - An0 * px * (px + v0));
     const double fwy = -cwy * (Ap1 * ny * (ny - v0) - An1 * py * (py + v0));
     const double fwz = -cwz * (Ap2 * nz * (nz - v0) - An2 * pz * (pz + v0));
-    // Planing lift on the wetted bottom face (+z_B): up (-z_B), ~ |u_t| * inflow.
+    // Planing lift (forces.hpp): the wetted bottom face (+z_B) taken as the deadrise panel it
+    // stands for, normal n = (0, s sin b, cos b) on side s: inflow w = -u.n, force -n L; plus
+    // the lift of the wetted front face of a bottom step (front and bottom exposed).
     const double ut = std::sqrt(ux * ux + uy * uy);
-    const double inflow = -uz + sin_t0 * ut;
-    const double flz = -cl * Ap2 * ut * (inflow > 0.0 ? inflow : 0.0);
+    const double side = cy + y0 >= 0.0 ? 1.0 : -1.0;
+    const double inflow = -cos_b * uz - side * sin_b * uy + sin_t0 * ut;
+    const double lmag = cl * Ap2 * ut * (inflow > 0.0 ? inflow : 0.0);
+    const double lstep = cls * e4[i] * Ap0 * ut * (ux < 0.0 ? -ux : 0.0);
+    const double flz = -cos_b * lmag - lstep;
+    const double fly = -side * sin_b * lmag;
+    // Skin friction on the wetted bottom face, along the flow past it, at the face centre.
+    const double ffx = cf * Ap2 * ut * ux, ffy = cf * Ap2 * ut * uy;
+    const double czf = cz + half_a;
     // Air: apparent wind (wind - cube) on the dry area, wind zeroed on shadowed faces.
     const double Bp0 = e0[i] * (a2 - A0), Bn0 = e1[i] * (a2 - A1);
     const double Bp1 = e2[i] * (a2 - A2), Bn1 = e3[i] * (a2 - A3);
@@ -221,13 +233,15 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
     const double fax = -cax * (Bp0 * gx * gx - Bn0 * hx * hx);
     const double fay = -cay * (Bp1 * gy * gy - Bn1 * hy * hy);
     const double faz = -caz * (Bp2 * gz * gz - Bn2 * hz * hz);
-    P[4][q] = fwx; P[5][q] = fwy; P[6][q] = fwz;
-    P[7][q] = cy * fwz - cz * fwy;
-    P[8][q] = cz * fwx - cx * fwz;
-    P[9][q] = cx * fwy - cy * fwx;
+    P[4][q] = fwx + ffx; P[5][q] = fwy + ffy; P[6][q] = fwz;
+    P[7][q] = cy * fwz - cz * fwy - czf * ffy;
+    P[8][q] = cz * fwx + czf * ffx - cx * fwz;
+    P[9][q] = cx * (fwy + ffy) - cy * (fwx + ffx);
     P[10][q] = flz;
-    P[11][q] = cy * flz;
+    P[11][q] = cy * flz - cz * fly;
     P[12][q] = -cx * flz;
+    P[19][q] = fly;
+    P[20][q] = cx * fly;
     P[13][q] = fax; P[14][q] = fay; P[15][q] = faz;
     P[16][q] = cy * faz - cz * fay;
     P[17][q] = cz * fax - cx * faz;
@@ -256,7 +270,7 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
   double& Max = acc[16]; double& May = acc[17]; double& Maz = acc[18];
   o.sumV = sumV; o.sSx = sSx; o.sSy = sSy; o.sSz = sSz; o.depth_sum = depth_sum;
   o.Fwx = Fwx; o.Fwy = Fwy; o.Fwz = Fwz; o.Mwx = Mwx; o.Mwy = Mwy; o.Mwz = Mwz;
-  o.Flz = Flz; o.Mlx = Mlx; o.Mly = Mly;
+  o.Flz = Flz; o.Mlx = Mlx; o.Mly = Mly; o.Fly = acc[19]; o.Mlz = acc[20];
   o.Fax = Fax; o.Fay = Fay; o.Faz = Faz; o.Max = Max; o.May = May; o.Maz = Maz;
 }
 
@@ -690,6 +704,12 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   in.cax = ka * P.air_drag[0]; in.cay = ka * P.air_drag[1]; in.caz = ka * P.air_drag[2];
   in.cl = kw * P.planing_lift;
   in.sin_t0 = std::sin(P.planing_angle_rad);
+  in.cos_b = std::cos(P.planing_deadrise_rad);
+  in.sin_b = std::sin(P.planing_deadrise_rad);
+  in.y0 = w.p_BCm.y();
+  in.cls = kw * P.planing_lift * P.planing_step_lift;
+  in.cf = kw * P.bottom_friction;
+  in.half_a = 0.5 * a;
   in.v0 = P.water_linear_speed_m_s;
   in.a2 = a2;
   // Exposed cubes: the full kernel; interior cubes: buoyancy only (their drag, lift and wind
@@ -706,7 +726,7 @@ void BoatModel::evaluate(const RigidState& x, const Helm& helm, time_ns t,
   const double sumV = k.sumV;
   const Eigen::Vector3d sumS(k.sSx, k.sSy, k.sSz);
   const Eigen::Vector3d Fw(k.Fwx, k.Fwy, k.Fwz), Mw(k.Mwx, k.Mwy, k.Mwz);
-  const Eigen::Vector3d Fl(0.0, 0.0, k.Flz), Ml(k.Mlx, k.Mly, 0.0);
+  const Eigen::Vector3d Fl(0.0, k.Fly, k.Flz), Ml(k.Mlx, k.Mly, k.Mlz);
   const Eigen::Vector3d Fa(k.Fax, k.Fay, k.Faz), Ma(k.Max, k.May, k.Maz);
   const double depth_sum = k.depth_sum;
   const std::size_t helix = w.helix_k;

@@ -58,7 +58,11 @@ Eigen::Vector3d propeller_force_B(const EngineParams& p, double w, double thrott
   const double eta = p.efficiency(std::fabs(wh));                  // (13)
   const Eigen::Vector3d d_B(p.steer_y(r), p.steer_x(r), 0.0);       // paper (x,y) -> FRD
   const double k = gear < 0.0 ? p.reverse_factor : 1.0;
-  return -eta * std::fabs(wh) * p.advance_N_s_rad * k * gear * d_B;  // (14)
+  const Eigen::Vector3d F = -eta * std::fabs(wh) * p.advance_N_s_rad * k * gear * d_B;  // (14)
+  // Engine trim: the shaft is tilted by phi about y_B; trimmed out (phi > 0) the forward thrust
+  // points down as well as ahead, pushing the transom down and the bow up.
+  const double c = std::cos(p.thrust_trim_rad), s = std::sin(p.thrust_trim_rad);
+  return {c * F.x(), F.y(), s * F.x()};
 }
 
 double engine_equilibrium_rad_s(const EngineParams& p, double throttle) noexcept {

@@ -53,6 +53,9 @@ BoatConfig load(const config::Node& root, const std::string& base_dir) {
   P.water_linear_speed_m_s = f.number("water_drag_linear_speed_m_s", 0.0, 10.0);
   P.planing_lift = f.number("planing_lift", 0.0, 20.0);
   P.planing_angle_rad = deg_to_rad(f.number("planing_angle_deg", 0.0, 15.0));
+  P.planing_deadrise_rad = deg_to_rad(f.number_or("planing_deadrise_deg", 0.0, 0.0, 45.0));
+  P.bottom_friction = f.number_or("bottom_friction_coefficient", 0.0, 0.0, 0.1);
+  P.planing_step_lift = f.number_or("planing_step_lift", 0.0, 0.0, 10.0);
   P.table_intervals = static_cast<int>(f.integer("waterline_table_intervals", 2, 64));
   if (P.table_intervals % 2) f.fail("waterline_table_intervals", "must be even");
   P.shadow_range_m = f.number("shadow_range_m", 0.0, 10000.0);
@@ -82,6 +85,7 @@ BoatConfig load(const config::Node& root, const std::string& base_dir) {
   E.advance_N_s_rad = s.number("advance_ratio_N_per_rpm", 0.0, 1000.0) * 60.0 / kTwoPi;
   E.reverse_factor = s.number("reverse_factor", 0.0, 1.0);
   E.neutral_band = s.number("neutral_throttle", 0.0, 0.5);
+  E.thrust_trim_rad = deg_to_rad(s.number_or("thrust_trim_deg", 0.0, -10.0, 15.0));
 
   const config::Node d = root.child("driver");
   c.p_BH = vec3(d, "head_position_B_m", -20.0, 20.0);
