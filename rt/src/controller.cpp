@@ -204,6 +204,10 @@ void MotionLoop::cycle(const CycleInfo& c, time_ns wall_now, time_ns exec_prev_n
       case safety::DriveCommand::kQuickStop: mc.command = canopen::DriveCommand::kQuickStop; break;
     }
     mc.setpoint_m = out.legs_m;
+    if (io_.shutdown && io_.shutdown->load(std::memory_order_relaxed) &&
+        (out.state == safety::SafetyState::kOff || out.state == safety::SafetyState::kSettled ||
+         out.state == safety::SafetyState::kFault || out.state == safety::SafetyState::kEstop))
+      mc.command = canopen::DriveCommand::kDisable;
     canopen::TxBatch batch;
     for (auto& b : batch) b.clear();
     io_.master->cycle(wall_now, mc, batch);

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -251,6 +252,8 @@ int run_controller(const RunOptions& opt) {
   mio.can_helm_id = cfg.helm.can_id;
   mio.sim_dt = sim_dt;
   mio.auto_engage = cfg.auto_engage;
+  std::atomic<bool> shutting_down{false};
+  mio.shutdown = &shutting_down;
   auto motion_loop = std::make_unique<MotionLoop>(mio);
 
   // ---------- services (non-RT) ----------
@@ -436,7 +439,9 @@ int run_controller(const RunOptions& opt) {
     pc.name = "wc-shm";
     pc.cpu = cfg.threads.service_cpu;
     pc.priority = 0;
-    pc.period = static_cast<time_ns>(1e9 / cfg.shm.publish_hz);
+    // publish_hz is in sim time: a stretched cycle (the bench) publishes as often per physics
+    // step as 1 kHz would, not more (every wake-up costs system calls there).
+    pc.period = static_cast<time_ns>(1e9 / cfg.shm.publish_hz) * period / sim_dt;
     pc.prefault_stack_bytes = 64 * 1024;
     pub_thread.start(pc, [&](const CycleInfo& c) {
       Snapshot s;
@@ -504,7 +509,8 @@ int run_controller(const RunOptions& opt) {
     const bool want_stop = g_signal.load() != 0 || (cfg.duration_s > 0 && t >= cfg.duration_s);
     if (want_stop && !parking) {
       parking = true;
-      park_deadline = t + 15.0;
+      // 15 s of controller time to park; a stretched cycle (the bench) stretches it too.
+      park_deadline = t + 15.0 * static_cast<double>(period) / static_cast<double>(sim_dt);
       const auto st = static_cast<safety::SafetyState>(s.safety_state);
       if (st == safety::SafetyState::kEngaged || st == safety::SafetyState::kEngaging)
         ops->push(OpCommand{next_op_id.fetch_add(1), OpCode::kPark});
@@ -540,6 +546,21 @@ int run_controller(const RunOptions& opt) {
   }
 
   // ---------- stop ----------
+  // Disable the drives before the SYNCs stop (a drive left enabled would quick-stop on its
+  // watchdog): the motion loop commands disable once the platform is at rest; wait for the
+  // drives to leave Operation Enabled, at most 100 cycles.
+  if (master) {
+    shutting_down.store(true);
+    for (int i = 0; i < 100; ++i) {
+      std::this_thread::sleep_for(std::chrono::nanoseconds(period));
+      Snapshot s{};
+      if (snapshot->read(s, 64) != ReadStatus::kOk) continue;
+      const bool enabled = std::any_of(s.drive_state.begin(), s.drive_state.end(), [](std::uint8_t d) {
+        return d == static_cast<std::uint8_t>(canopen::DriveState::kOperationEnabled);
+      });
+      if (!enabled && i >= 2) break;
+    }
+  }
   json summary = status_json();
   motion_thread.stop();
   physics_thread.stop();

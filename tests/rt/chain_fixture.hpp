@@ -5,6 +5,7 @@
 // are the real emulated drives (hil/drives) connected frame by frame in-process (the HIL test
 // runs the same over vcan). Used by the unit tests and the benchmarks.
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -113,6 +114,7 @@ struct Chain {
     mio.record = records.get();
     mio.snapshot = snap.get();
     mio.auto_engage = true;
+    mio.shutdown = &shutdown;
     motion_loop = std::make_unique<MotionLoop>(mio);
   }
 
@@ -157,6 +159,7 @@ struct Chain {
   std::unique_ptr<RecordRing> records = std::make_unique<RecordRing>();
   std::unique_ptr<PhysicsLoop> physics_loop;
   std::unique_ptr<MotionLoop> motion_loop;
+  std::atomic<bool> shutdown{false};
   Record last_record{};
 };
 

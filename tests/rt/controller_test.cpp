@@ -36,6 +36,39 @@ TEST(Controller, BringsUpDrivesAndEngages) {
   EXPECT_EQ(c->safety->output().latched_faults, 0u);
 }
 
+// The end of a run: the shutdown flag disables the drives only once the platform is at rest,
+// so they are not left in Operation Enabled (where their watchdog would quick-stop them when
+// the SYNCs stop).
+TEST(Controller, ShutdownDisablesTheDrivesOnlyAtRest) {
+  auto c = std::make_unique<Chain>();
+  ASSERT_TRUE(run_until_engaged(*c, 20000));
+  c->shutdown.store(true);
+  for (int i = 0; i < 200; ++i) c->cycle();
+  // Still engaged and moving: nothing changes.
+  EXPECT_EQ(state_of(*c), safety::SafetyState::kEngaged);
+  for (int i = 0; i < kLegCount; ++i)
+    EXPECT_EQ(c->port->leg(i).state(), canopen::DriveState::kOperationEnabled) << "leg " << i;
+  const char* why = nullptr;
+  ASSERT_TRUE(c->safety->command(safety::OperatorCommand::kPark, 0, &why)) << (why ? why : "");
+  int cycles = 0;
+  while (state_of(*c) != safety::SafetyState::kSettled && cycles < 30000) {
+    c->cycle();
+    ++cycles;
+    if (state_of(*c) == safety::SafetyState::kParking) {
+      for (int i = 0; i < kLegCount; ++i) {
+        ASSERT_NE(c->port->leg(i).state(), canopen::DriveState::kSwitchOnDisabled) << "disabled while parking";
+      }
+    }
+  }
+  ASSERT_EQ(state_of(*c), safety::SafetyState::kSettled) << "did not settle in " << cycles << " cycles";
+  for (int i = 0; i < 10; ++i) c->cycle();
+  for (int i = 0; i < kLegCount; ++i) {
+    EXPECT_NE(c->port->leg(i).state(), canopen::DriveState::kOperationEnabled) << "leg " << i;
+    EXPECT_EQ(c->port->leg(i).counters().watchdog_trips, 0u) << "leg " << i;
+  }
+  EXPECT_EQ(c->safety->output().latched_faults, 0u);
+}
+
 TEST(Controller, ZeroAllocationsPerCycleOverThousandsOfCycles) {
   auto c = std::make_unique<Chain>();
   const bool engaged = run_until_engaged(*c, 20000);

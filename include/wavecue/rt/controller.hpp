@@ -180,6 +180,11 @@ struct MotionLoopIo {
   std::uint32_t can_helm_id = 0x1A0;
   time_ns sim_dt = kNsPerMs;
   bool auto_engage = false;
+  // Non-null and true: the run is ending. Once the platform is at rest (safety OFF, SETTLED,
+  // FAULT or ESTOP) the drives are commanded to disable, the clean end of a run: a drive left
+  // in Operation Enabled would quick-stop on its own watchdog when the SYNCs stop. While the
+  // platform moves, the flag changes nothing (the supervisor parks first).
+  const std::atomic<bool>* shutdown = nullptr;
 };
 
 class MotionLoop {
