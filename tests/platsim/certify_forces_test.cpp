@@ -45,16 +45,16 @@ const LimitRow* row(const ScenarioResult& r, const std::string& q) {
   return nullptr;
 }
 
-// The shipped scenario (config/scenarios/60_forces_phys_turn.yaml), cut to its first 6 s to keep
-// the test short: the largest leg force of the whole run (3.59 kN at 2.51 s) is inside them.
-TEST(CertifyForces, ShippedTurnScenarioChecksEveryLeg) {
-  const fs::path d = fresh_dir("turn");
+// The shipped scenario (config/scenarios/60_forces_surge_step.yaml), cut to its first 8 s to keep
+// the test short: the largest leg force of the whole run (1.65 kN at 6.56 s) is inside them.
+TEST(CertifyForces, ShippedScenarioChecksEveryLeg) {
+  const fs::path d = fresh_dir("step");
   std::stringstream text;
-  text << std::ifstream(src("config/scenarios/60_forces_phys_turn.yaml")).rdbuf();
+  text << std::ifstream(src("config/scenarios/60_forces_surge_step.yaml")).rdbuf();
   std::string y = text.str();
-  const auto p = y.find("duration_s: 28");
+  const auto p = y.find("duration_s: 20");
   ASSERT_NE(p, std::string::npos);
-  y.replace(p, 14, "duration_s: 6");
+  y.replace(p, 14, "duration_s: 8");
   std::ofstream(d / "scenarios/60.yaml") << y;
   const auto res = run(d);
   ASSERT_EQ(res.size(), 1u);
@@ -70,8 +70,8 @@ TEST(CertifyForces, ShippedTurnScenarioChecksEveryLeg) {
     EXPECT_GT(x->peak, 1300.0) << "leg " << i << ": at least the static share";
     peak = std::max(peak, x->peak);
   }
-  // The engage transient (pitch acceleration ~410 deg/s^2) is well beyond the static ~1.35 kN.
-  EXPECT_GT(peak, 3000.0);
+  // The step's onset and tilt load the legs beyond the static ~1.35 kN (home) / 1.51 kN (settled).
+  EXPECT_GT(peak, 1550.0);
   EXPECT_EQ(r.platsim_failed_steps, 0u);
   EXPECT_LT(r.platsim_pose_error_m, 1e-6);   // the model's pose is the emitted pose
   EXPECT_LT(r.platsim_loop_error_m, 1e-7);
@@ -81,12 +81,12 @@ TEST(CertifyForces, ShippedTurnScenarioChecksEveryLeg) {
   EXPECT_EQ(f["samples_over_limit"].get<std::uint64_t>(), 0u);
   EXPECT_EQ(f["legs"].size(), 6u);
   EXPECT_DOUBLE_EQ(f["legs"][2]["max_abs_N"].get<double>(), r.leg_force_max_abs_N[2]);
-  std::ifstream csv(d / "report/forces_phys_turn_forces.csv");
+  std::ifstream csv(d / "report/forces_surge_step_forces.csv");
   std::string line;
   std::size_t n = 0;
   while (std::getline(csv, line)) ++n;
   EXPECT_EQ(n, r.cycles + 1);  // header + one row per cycle
-  std::printf("phys turn (6 s): max |force| per leg %.0f %.0f %.0f %.0f %.0f %.0f N, min %.0f N, %.0f us/cycle\n",
+  std::printf("surge step (8 s): max |force| per leg %.0f %.0f %.0f %.0f %.0f %.0f N, min %.0f N, %.0f us/cycle\n",
               r.leg_force_max_abs_N[0], r.leg_force_max_abs_N[1], r.leg_force_max_abs_N[2], r.leg_force_max_abs_N[3],
               r.leg_force_max_abs_N[4], r.leg_force_max_abs_N[5],
               *std::min_element(r.leg_force_min_N.begin(), r.leg_force_min_N.end()), r.platsim_us_per_step);
