@@ -9,7 +9,7 @@
 #   hil/main/run-main.sh            (WAVECUE_BUILD_DIR=build, WAVECUE_MAIN_SIM_S=40)
 #
 # Inside user-mode-linux every system call costs ~50-100 us and there is one CPU (BRIEF.md),
-# so the cycle period is stretched there (WAVECUE_MAIN_UML_PERIOD_US, default 4000): the same
+# so the cycle period is stretched there (WAVECUE_MAIN_UML_PERIOD_US, default 10000): the same
 # code and frames, the simulation running slower than real time. Timing figures come only
 # from native runs (`wavecue run --bench`).
 set -euo pipefail
@@ -20,7 +20,8 @@ WC=$(readlink -f "$BUILD_DIR/wavecue")
 [ -x "$WC" ] || { echo "run-main: $BUILD_DIR/wavecue not built (scripts/build.sh)" >&2; exit 1; }
 OUT=${WAVECUE_MAIN_OUT:-$ROOT/out/main}
 SIM_S=${WAVECUE_MAIN_SIM_S:-40}
-UML_PERIOD_US=${WAVECUE_MAIN_UML_PERIOD_US:-4000}
+UML_PERIOD_US=${WAVECUE_MAIN_UML_PERIOD_US:-10000}
+DRIVES_PRIO=${WAVECUE_MAIN_DRIVES_PRIO:-79}
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3   # Debian python3-matplotlib lives there
 mkdir -p "$OUT"
 rm -f "$OUT"/run.rec "$OUT"/run.csv "$OUT"/candump.log "$OUT"/*.json "$OUT"/*.png "$OUT"/*.txt
@@ -29,17 +30,28 @@ rm -f "$OUT"/run.rec "$OUT"/run.csv "$OUT"/candump.log "$OUT"/*.json "$OUT"/*.pn
 INNER=$(cat <<SCRIPT
 set -u
 cd "$ROOT"
-period=1000
-if grep -qi 'user mode linux\|^model name.*UML' /proc/cpuinfo 2>/dev/null; then period=$UML_PERIOD_US; fi
+period=1000; rt_cfg=config/rt/main.yaml; layout=config/can/fd_1m5m.yaml
+if grep -qi 'user mode linux\|^model name.*UML' /proc/cpuinfo 2>/dev/null; then
+  period=$UML_PERIOD_US; rt_cfg=hil/main/main_bench.yaml; layout=hil/main/fd_1m5m_bench.yaml
+fi
 wall_s=\$(( $SIM_S * period / 1000 ))
-echo "run-main: cycle period \$period us (\$( [ \$period = 1000 ] && echo native 1 kHz || echo 'stretched: user-mode-linux' )), $SIM_S s of sim = \$wall_s s wall" | tee "$OUT/mode.txt"
-candump -L vcan0 > "$OUT/candump.log" 2>/dev/null &
+echo "run-main: cycle period \$period us (\$( [ \$period = 1000 ] && echo native 1 kHz || echo 'stretched: user-mode-linux' )), $SIM_S s of sim = \$wall_s s wall; \$rt_cfg, layout \$layout" | tee "$OUT/mode.txt"
+# The bus log in candump -L format: wavecue canlog reads in batches (candump's one system
+# call per frame would take most of the bench's one CPU; canlog_vs_candump checks they agree).
+rm -f "$OUT/canlog.ready"
+"$WC" canlog --can vcan0 --out "$OUT/candump.log" --drain-ms 20 --ready "$OUT/canlog.ready" 2> "$OUT/canlog.json" &
 cd_pid=\$!
-"$WC" drives --can vcan0 --config config/can/fd_1m5m.yaml --legs hil/main/legs_settled.yaml \
+for i in \$(seq 200); do [ -e "$OUT/canlog.ready" ] && break; sleep 0.1; done
+# The emulated drives stand for independent hardware, but share the bench's one CPU: SCHED_FIFO
+# just below the controller's two threads (80, 81) and above every non-RT process (bus log,
+# publisher, recorder), so they answer each SYNC right after the motion cycle that sent it.
+# (Above the controller they would preempt it mid-cycle and inflate its execution time.)
+rt_prefix=""; chrt -f $DRIVES_PRIO true 2>/dev/null && rt_prefix="chrt -f $DRIVES_PRIO"
+\$rt_prefix "$WC" drives --can vcan0 --config \$layout --legs hil/main/legs_settled.yaml \
   --period-us \$period --summary "$OUT/drives.json" > "$OUT/drives.log" 2>&1 &
 dr_pid=\$!
 sleep 0.3
-"$WC" run --config config/rt/main.yaml --period-us \$period --duration \$wall_s --engage \
+"$WC" run --config \$rt_cfg --period-us \$period --duration \$wall_s --engage \
   --record "$OUT/run.rec" --summary "$OUT/summary.json" --hist "$OUT/hist.json" \
   --status-period \$(( period / 1000 > 1 ? 4 : 2 )) > /dev/null
 rc=\$?
@@ -50,7 +62,11 @@ SCRIPT
 )
 timeout_s=$(( SIM_S * UML_PERIOD_US / 1000 + 120 ))
 set +e
-hil/bench/run-in-bench.sh --timeout "$timeout_s" --sh "$INNER"
+# The bench kernel stands for real-time hardware: SCHED_FIFO on the host where permitted, so
+# the compiles of a busy machine do not stall it (it sleeps most of the time; the host's RT
+# throttling keeps 5 % for everything else in any case).
+host_rt=""; chrt -f 10 true 2>/dev/null && host_rt="chrt -f 10"
+$host_rt hil/bench/run-in-bench.sh --timeout "$timeout_s" --sh "$INNER"
 rc=$?
 set -e
 
@@ -87,9 +103,17 @@ print(f"helm -> setpoint frame latency (cycles 0/1/2/>2): {h['latency_cycles_his
 r = s["recording"]
 print(f"recording {r['path']}: {r['written']} records, {r['dropped']} dropped")
 print(f"shm {s['shm']['name']}: {s['shm']['frames']} frames published")
+try:
+    d = json.load(open(os.path.join(out, "drives.json")))
+    c = [l["counters"] for l in d["legs"]]
+    print(f"drives: states {[l['state'] for l in d['legs']]}; watchdog trips {sum(x['watchdog_trips'] for x in c)}, "
+          f"EMCY {sum(x['emcy'] for x in c)}, SYNCs seen {c[0]['syncs']}")
+    cl = json.load(open(os.path.join(out, "canlog.json")))
+    print(f"bus log: {cl['lines']} frames (candump -L format), {cl['interfaces'][0]['rx_kernel_drops']} dropped by the kernel")
+except (OSError, ValueError, KeyError) as e:
+    print(f"drives / bus log summary missing: {e}")
 PY
 fi
-lines=$(wc -l < "$OUT/candump.log" 2>/dev/null || echo 0)
-echo "candump: $OUT/candump.log ($lines frames)"
+echo "bus log: $OUT/candump.log"
 ls "$OUT"
 exit $rc

@@ -1,0 +1,59 @@
+# The main job inside the user-mode-linux bench (hil/main/run-main.sh): config/rt/main.yaml with
+# the bench layout hil/main/fd_1m5m_bench.yaml (time tolerances for UML's stalls).
+threads:
+  physics:                 # boat model, 1 kHz; catch up after a late cycle (sim time = wall time)
+    cpu: 1
+    priority: 80           # SCHED_FIFO 1..99; 0 = normal scheduling
+    period_us: 1000
+    late_policy: catch_up
+    max_catch_up: 5
+    prefault_stack_kib: 256
+  motion:                  # cueing -> kinematics -> safety -> CANopen out/in, 1 kHz
+    cpu: 1
+    priority: 81
+    period_us: 1000        # must equal physics.period_us
+    phase_us: 500          # runs half a period after the physics step: never waits for it
+    late_policy: skip
+    prefault_stack_kib: 256
+  service_cpu: 0           # non-RT threads (publisher, recorder, console, helm); -1 = any
+lock_memory: true          # mlockall(MCL_CURRENT | MCL_FUTURE)
+files:
+  boat: config/boat/brio620.yaml
+  sea: ""                  # "" = flat calm sea; e.g. config/sea/<state>.yaml
+  cueing: config/cueing/default.yaml
+  platform: config/platform/electric500.yaml
+  safety: hil/main/safety_bench.yaml         # the bench's overrun tolerance
+  can_layout: hil/main/fd_1m5m_bench.yaml   # the bench's time tolerances
+can:
+  enabled: true
+  interface0: vcan0
+  interface1: ""           # second bus for the two-bus layout
+shm:
+  enabled: true
+  name: /wavecue
+  publish_hz: 250
+  stale_ms: 200
+console:
+  enabled: true
+  socket: /dev/shm/wavecue-main.sock   # a tmpfs inside the bench (hostfs has no sockets)
+  mode: "0660"             # owner and group may command; others are refused by the kernel
+recording:
+  enabled: true
+  path: out/main/run.rec
+  drain_ms: 10
+helm:
+  source: scenario         # fixed | scenario | evdev | can
+  scenario: config/rt/helm/buoy_circuit.yaml
+  evdev_device: /dev/input/event0
+  evdev_throttle_axis: 1   # ABS_Y
+  evdev_rudder_axis: 0     # ABS_X
+  evdev_invert_throttle: true
+  can_id: 0x1A0            # instrumented helm frame (config/can DBC: HELM)
+  max_rudder_deg: 30
+  throttle: 0.0            # source fixed
+  rudder_deg: 0.0
+environment:
+  wind_W_m_s: [0.0, 0.0, 0.0]     # velocity of the air, world NED
+  current_W_m_s: [0.0, 0.0, 0.0]  # surface current ("swell vector"), world NED
+duration_s: 0              # 0 = until SIGINT/SIGTERM
+auto_engage: true         # engage as soon as the six drives are in Operation Enabled

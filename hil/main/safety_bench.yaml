@@ -1,0 +1,70 @@
+# The product safety config config/safety/default.yaml with the one tolerance the user-mode-linux
+# bench cannot meet: the overrun watchdog. Inside UML the whole kernel stalls (wake-ups up to
+# ~240 ms late measured on a loaded host), so far more than 20 cycles in 1000 are late; the
+# bench allows 300 (hil/main/run-main.sh uses this file only inside UML). Every limit, every
+# other watchdog and the late threshold itself are the product's.
+# Safety-layer limits for the default platform (config/platform/electric500.yaml).
+# Every value must be at or below the platform's mechanical rating (`limits:`, `actuator:` in the
+# platform file); the loader refuses anything above it. Keys and ranges: docs/safety.md.
+cycle_period_s: 0.001          # the period the differences are measured at (1 kHz)
+
+pose:                          # per degree of freedom, about home; angles in degrees here
+  displacement:                # Table 1
+    surge_m: 0.085
+    sway_m: 0.085
+    heave_m: 0.085
+    roll_deg: 25
+    pitch_deg: 25
+    yaw_deg: 30
+  velocity:                    # = the platform's single-axis ratings
+    surge_m_s: 0.30
+    sway_m_s: 0.30
+    heave_m_s: 0.30
+    roll_deg_s: 30
+    pitch_deg_s: 30
+    yaw_deg_s: 40
+  acceleration:                # Table 1: 0.5 g, 500 deg/s^2
+    surge_m_s2: 4.903
+    sway_m_s2: 4.903
+    heave_m_s2: 4.903
+    roll_deg_s2: 500
+    pitch_deg_s2: 500
+    yaw_deg_s2: 500
+  jerk:                        # full acceleration reached in 10 ms (A / J = 0.01 s)
+    surge_m_s3: 490
+    sway_m_s3: 490
+    heave_m_s3: 490
+    roll_deg_s3: 50000
+    pitch_deg_s3: 50000
+    yaw_deg_s3: 50000
+  brake_fraction: 0.5          # braking plans decelerate at 0.5 x the limit above, all axes at
+                               # once within the legs' accel_max (checked at load)
+
+legs:
+  stroke_margin_m: 0.010       # kept free at both ends (>= the platform's own margin)
+  speed_max_m_s: 0.40          # <= actuator.max_speed_m_s
+  accel_max_m_s2: 10.0         # <= actuator.max_accel_m_s2
+  check_workspace: true        # joint cones and leg-leg clearance as well
+
+ramps:                         # engage (settled -> neutral) and park (-> settled)
+  fraction: 0.3                # quintic profile within 30 % of the V, A, J above
+  min_duration_s: 1.0
+
+stop:                          # controlled stop is complete below these rates
+  speed_m_s: 0.0001
+  rate_deg_s: 0.01
+
+watchdogs:
+  stale_cycles: 20             # no new valid cue for 20 ms while engaged
+  overrun_window_cycles: 1000
+  overrun_max: 300             # bench: UML stalls (product: 20)
+  late_percent: 150            # a cycle later than 1.5 T counts as an overrun
+  feedback_lost_cycles: 5
+  feedback_delay_cycles: 2     # actual legs lag the command by ~2 cycles
+  following_error_m: 0.005
+  following_error_cycles: 10
+  fk_every_cycles: 10          # FK of the actual legs every 10 ms (bounded CPU)
+  fk_tolerance_m: 0.005
+  fk_tolerance_deg: 1.0
+  fk_mismatch_checks: 3
+  settled_tolerance_m: 0.003
