@@ -49,7 +49,8 @@ struct DynamicsConfig {
 
 /// Loads and validates a dynamics file. Throws config::ConfigError naming file, line and key for a
 /// bad, missing or unknown value (inertias must be symmetric positive definite and satisfy the
-/// triangle inequality; leg CoMs must lie within the retracted length).
+/// triangle inequality). Leg CoMs beyond the retracted leg length are refused when the
+/// PlatformModel is built (std::runtime_error), as they need the platform config.
 DynamicsConfig load_dynamics_config(const std::string& path);
 DynamicsConfig load_dynamics_config_string(const std::string& text, const std::string& name);
 /// $WAVECUE_DYNAMICS_CONFIG if set, else <source dir>/config/platform/dynamics.yaml, else the

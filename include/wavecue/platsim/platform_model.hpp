@@ -39,7 +39,8 @@
 // to the platform's Newton–Euler equations Jᵀ f = [m(a_C − g); I_C α + ω×I_C ω + c×m(a_C − g)]
 // (moments about P's origin, c = R c_P) with J the kinematics Jacobian — the tests check it.
 //
-// NOT REAL-TIME: Simbody allocates in every step (BRIEF: ~110–1,150 heap blocks). For offline
+// NOT REAL-TIME: Simbody allocates in every step (measured 1,500–2,300 heap blocks, ~0.7 ms CPU;
+// docs/platsim.md). For offline
 // certification replays and tests only; never call it from the 1 kHz loop.
 
 #include <array>
