@@ -26,11 +26,13 @@
 //                 normal n = (0, s sin b, cos b), s = +1 starboard / -1 port of the CoM:
 //                 w = -u . n + sin(tau0) |u_t|              (inflow through the panel)
 //                 L = 1/2 rho_w C_L A_+z^sub |u_t| w_+,     F = -n L       (7)
-//                 u_t = (u_x, u_y). Running straight, w = V sin(trim) cos b: lift ~ trim. In
-//                 a turn the stern slides out (u_y into the outer side): the outer half of the
-//                 V meets more flow, lifts more, and the boat banks INTO the turn; the side
-//                 components (+-sin b) cancel when running straight and add to the hull's
-//                 side force in a turn. tau0: a built-in angle of attack (0 here).
+//                 u_t = (u_x, u_y). Running straight, w = V sin(trim) cos b: lift ~ trim, and
+//                 the side components (+-sin b) cancel. In a turn the stern slides out (u_y
+//                 into the outer side): the outer half of the V meets more flow and its panel
+//                 force pushes the hull towards the centre of the turn. (Its roll moment is
+//                 small: a panel's normal near the keel passes close to the CoM; the bank into
+//                 the turn comes from the propeller's side force, applied low.) tau0: a
+//                 built-in angle of attack (0 here).
 //   step lift     the lattice turns a bottom that rises forward (forefoot, bow) into steps: a
 //                 wetted front face (+x) of a cube whose bottom face (+z) is also exposed stands
 //                 for the slope tan(alpha) = A_+x / A_+z of that surface, whose inflow adds

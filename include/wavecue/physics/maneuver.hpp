@@ -7,21 +7,34 @@
 //             (positive rudder turns to starboard, i.e. increases psi)
 //   speed:    throttle = clamp(Kp_v e + Ki_v int(e), lo, hi), e = v_ref - u (kn), anti-windup
 //             by clamping the integral; lo = -1 allows braking with reverse gear.
-//   waypoints: line-of-sight, psi_ref = atan2(dy, dx) to the next waypoint; a waypoint is
-//             reached within `radius_m` or once passed along the leg.
+//   path:     the circuit is a polyline; on segment a -> b the reference heading is
+//             psi_ref = psi_ab - atan(e / L)   (e cross-track error, + to starboard of the
+//             path; lookahead L = 20 m), and the next segment is taken kTurnRadius tan(|dpsi|/2)
+//             before the corner (R = 30 m: the tangent point of the turn), so the boat neither
+//             overshoots a corner nor cuts it.
 // Manoeuvres (figures in the JSON line of the CLI):
 //   float        settle 30 s at neutral: draft_m (keel below the surface at the transom),
 //                trim_deg (+ bow up), heel_deg
-//   accel-0-25   from the float state, full throttle: time_to_25kn_s, distance_m
-//   brake-25-0   hold 25 kn, then full reverse until < 1 kn: stop_time_s, stop_distance_m
-//   cruise-20    hold 20 kn 40 s, average the last 20 s: mean_speed_kn, rpm, throttle
-//   turn-15      hold 15 kn, then full starboard rudder at that throttle for 360 deg:
-//                turn_diameter_m (circle fitted to the 90..360 deg part), time_360_s, roll_deg
-//   top-speed    full throttle 60 s, last 5 s averaged: top_speed_kn, rpm, trim_deg
-//   buoy-circuit two lines of 20 buoys (y = -10 and +10 m, x = 0, 30 .. 570 m): up the middle
-//                accelerating and cruising, 180 deg turn round the north end, zig-zag across
-//                the lines going south, 180 deg turn round the south end, up the middle again
-//                braking to a stop inside: duration_s, buoys_passed, max_roll_deg, max_pitch_deg
+//   accel-0-25   from the float state (20 s), full throttle: time_to_25kn_s, distance_m,
+//                max_trim_deg (bow up on the way over the hump)
+//   brake-25-0   hold 25 kn 25 s, then full reverse until < 1 kn: stop_time_s, stop_distance_m
+//   cruise-20    hold 20 kn 30 s, average the next 15 s: mean_speed_kn, rpm, throttle
+//   turn-15      hold 15 kn 25 s, then full starboard rudder at that throttle for 360 deg:
+//                turn_diameter_m (circle fitted to the 90..360 deg part), time_360_s,
+//                roll_deg (mean over that part, + starboard down = into the turn)
+//   top-speed    full throttle until the 5 s mean speed changes < 0.05 kn (20..60 s); that
+//                window's means: top_speed_kn, rpm, trim_deg
+//   buoy-circuit the paper's section 4.2: two lines of 20 buoys (y = -10 and +10 m, x = 0, 30
+//                .. 570 m). From rest at (-60, 0): up the middle accelerating to 25 kn and
+//                cruising; 180 deg turn to starboard round the north end (35 m circle, 15 kn);
+//                zig-zag south across both lines at 15 kn, corners at y = +-15 m every 90 m
+//                (x = 540, 450, .., 0) so that every crossing of a line is at the middle of a
+//                gap between two buoys; 180 deg turn to port round the south end; north up the
+//                middle accelerating to 28 kn, cruising at 20 kn and braking with full reverse
+//                (rudder straight) from 40 m before x = 450 m to a stop inside the lines.
+//                Figures: duration_s, buoys_passed (abreast within 25 m), collisions (abreast
+//                within 1.5 m), max_roll_deg, max_pitch_deg, zigzag_max_abs_y_m (how far the
+//                zig-zag swings out; its corners are at 15 m, the lines at 10 m).
 
 #include <string>
 #include <utility>

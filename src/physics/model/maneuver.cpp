@@ -94,11 +94,13 @@ void run_float(Runner& R) {
 }
 
 void run_accel(Runner& R) {
-  settle_float(R, 20.0);
+  settle_float(R, 20.0);  // src/certify replays with this settle time (settle_s_of)
   double t25 = std::numeric_limits<double>::quiet_NaN(), d25 = t25;
   const double start = R.t();
+  double max_trim = -kPi;
   while (R.t() - start < 60.0) {
     R.step({1.0, R.pilot.rudder_for_heading(R.s(), 0.0)});
+    max_trim = std::max(max_trim, R.s().pitch_rad());
     if (std::isnan(t25) && speed_kn(R.s()) >= 25.0) {
       t25 = R.t() - start;
       d25 = R.distance;
@@ -112,6 +114,7 @@ void run_accel(Runner& R) {
   }
   add(R.res, "time_to_25kn_s", t25);
   add(R.res, "distance_m", d25);
+  add(R.res, "max_trim_deg", rad_to_deg(max_trim));  // bow up on the hump (before 25 kn)
 }
 
 void run_cruise(Runner& R, double v_kn, double settle_s, double measure_s) {
@@ -135,7 +138,7 @@ void run_cruise(Runner& R, double v_kn, double settle_s, double measure_s) {
 
 void run_brake(Runner& R) {
   settle_float(R, 5.0);
-  double end = R.t() + 40.0;
+  double end = R.t() + 25.0;
   while (R.t() < end) R.step(R.hold(25.0, 0.0));
   const double start = R.t();
   R.distance = 0.0;
@@ -176,7 +179,7 @@ double fit_diameter(const std::vector<Eigen::Vector2d>& p) {
 
 void run_turn(Runner& R) {
   settle_float(R, 5.0);
-  double end = R.t() + 40.0;
+  double end = R.t() + 25.0;
   double thr_sum = 0.0;
   std::size_t thr_n = 0;
   while (R.t() < end) {
@@ -223,15 +226,25 @@ void run_turn(Runner& R) {
 void run_top(Runner& R) {
   settle_float(R, 5.0);
   const double start = R.t();
-  double sv = 0, sr = 0, sp = 0;
+  // Full throttle until steady: the speed averaged over 5 s windows changes by less than
+  // 0.05 kn from one window to the next (at most 60 s); figures are the last window's mean.
+  double sv = 0, sr = 0, sp = 0, prev = -1.0;
   std::size_t n = 0;
-  while (R.t() - start < 60.0) {
+  double win_end = start + 5.0;
+  for (;;) {
     R.step({1.0, R.pilot.rudder_for_heading(R.s(), 0.0)});
-    if (R.t() - start >= 55.0) {
-      sv += speed_kn(R.s());
-      sr += R.s().engine_rpm;
-      sp += R.s().pitch_rad();
-      ++n;
+    sv += speed_kn(R.s());
+    sr += R.s().engine_rpm;
+    sp += R.s().pitch_rad();
+    ++n;
+    if (R.t() + 1e-9 >= win_end) {
+      const double mean = sv / static_cast<double>(n);
+      const bool steady = R.t() - start >= 20.0 && std::fabs(mean - prev) < 0.05;
+      if (steady || R.t() - start >= 60.0 - 1e-6) break;
+      prev = mean;
+      sv = sr = sp = 0.0;
+      n = 0;
+      win_end += 5.0;
     }
   }
   const double k = 1.0 / static_cast<double>(n);
@@ -244,55 +257,71 @@ struct Waypoint {
   double x, y, v_kn;
 };
 
+// Path following for the circuit: the boat steers onto the segment a -> b by line of sight to
+// a point kLookaheadM ahead of its projection on the segment (psi_ref = psi_seg - atan(e / L),
+// e the cross-track error, + to starboard of the path), and turns onto the next segment
+// kTurnRadiusM * tan(|dpsi| / 2) before the corner (the tangent point of a circle of that
+// radius), so it neither cuts the corners short nor overshoots them.
+constexpr double kLookaheadM = 20.0;
+constexpr double kTurnRadiusM = 30.0;
+
 void run_circuit(Runner& R) {
-  // Buoys: lines at y = -10 and +10, x = 0 .. 570 (30 m apart).
+  // Buoys: lines at y = -10 and +10, x = 0 .. 570 (30 m apart), as the paper's section 4.2.
   std::vector<Eigen::Vector2d> buoys;
   for (int line = 0; line < 2; ++line)
     for (int k = 0; k < 20; ++k) buoys.emplace_back(30.0 * k, line == 0 ? -10.0 : 10.0);
   for (const auto& b : buoys) R.res.buoys.emplace_back(b.x(), b.y());
   std::vector<Waypoint> wps;
-  // The turns follow circles of 35 m radius (full-rudder diameter at 15 kn is ~54 m, so the
-  // line-of-sight helmsman can hold them); every crossing of a line is at a gap (x = 15 mod 30).
-  // Leg 1 north up the middle: accelerate, cruise 25 kn.
+  wps.push_back({-60.0, 0.0, 0.0});  // start, at rest, heading north
+  // Leg 1 north up the middle of the corridor: straight-line acceleration, cruise at 25 kn.
   wps.push_back({100.0, 0.0, 25.0});
-  wps.push_back({560.0, 0.0, 25.0});
-  // 180 deg turn to starboard round the north end (centre (600, 35)), slowing to 15 kn.
+  wps.push_back({570.0, 0.0, 25.0});
+  // 180 deg turn to starboard round the north end (circle of 35 m radius, centre (600, 35)),
+  // slowing to 15 kn (full-rudder diameter at 15 kn is ~60 m).
   wps.push_back({600.0, 0.0, 15.0});
   wps.push_back({625.0, 10.0, 15.0});
   wps.push_back({635.0, 35.0, 15.0});
   wps.push_back({625.0, 60.0, 15.0});
   wps.push_back({600.0, 70.0, 15.0});
-  // Leg 2 south: zig-zag across both lines every 60 m, from y = +20 to -20 and back: the
-  // lines y = +-10 are crossed at x0 - 15 and x0 - 45, between two buoys.
+  wps.push_back({570.0, 60.0, 15.0});
+  // Leg 2 south: zig-zag across both lines, corners at y = +-15 every 90 m (x = 540, 450, ..),
+  // so each leg crosses y = +10 and y = -10 at x = x0 - 15 and x0 - 75: at the middle of a gap
+  // between two buoys (x = 15 mod 30). Heading changes 37 deg at each corner.
   bool east = true;
-  for (double x = 570.0; x > 0.0; x -= 60.0) {
-    wps.push_back({x, east ? 20.0 : -20.0, 15.0});
+  const std::size_t zz_first = wps.size();  // segments zz_first + 1 .. zz_last - 1: zig-zag
+  for (double x = 540.0; x >= 0.0; x -= 90.0) {
+    wps.push_back({x, east ? 15.0 : -15.0, 15.0});
     east = !east;
   }
-  // 180 deg turn to port round the south end (centre (-55, -35)), ending north on y = 0.
-  wps.push_back({-20.0, -60.0, 15.0});
-  wps.push_back({-55.0, -70.0, 15.0});
+  const std::size_t zz_last = wps.size() - 1;
+  // The last corner is (0, +15) heading south-west; out of the corridor and a 180 deg turn to
+  // port round the south end (centre (-55, -35)), ending north on y = 0.
+  wps.push_back({-45.0, 0.0, 15.0});
+  wps.push_back({-65.0, -25.0, 15.0});
   wps.push_back({-80.0, -60.0, 15.0});
-  wps.push_back({-90.0, -35.0, 15.0});
-  wps.push_back({-80.0, -10.0, 15.0});
-  wps.push_back({-55.0, 0.0, 15.0});
-  wps.push_back({-20.0, 0.0, 20.0});
-  // Leg 3 north inside the lines: accelerate, cruise, then full reverse from 40 m before
-  // the last point (x = 450) to a stop. The last point is approached at 20 kn: asking the
-  // speed autopilot for 0 kn there stopped the boat 100 m short (the old "never finishes").
+  wps.push_back({-100.0, -80.0, 15.0});
+  wps.push_back({-130.0, -60.0, 15.0});
+  wps.push_back({-140.0, -30.0, 15.0});
+  wps.push_back({-120.0, 0.0, 15.0});
+  wps.push_back({-80.0, 0.0, 20.0});
+  // Leg 3 north inside the lines: accelerate, cruise, then full reverse from 40 m before the
+  // last point (x = 450) to a stop inside the corridor.
   wps.push_back({150.0, 0.0, 28.0});
   wps.push_back({330.0, 0.0, 20.0});
   wps.push_back({450.0, 0.0, 20.0});
 
   // Start south of the lines, at rest, heading north.
   InitialState s0 = R.boat.config().initial;
-  s0.p_WB = Eigen::Vector3d(-60.0, 0.0, s0.p_WB.z());
+  s0.p_WB = Eigen::Vector3d(wps[0].x, wps[0].y, s0.p_WB.z());
   s0.yaw_rad = 0.0;
   s0.v_WB_B.setZero();
   R.boat.reset(s0);
   settle_float(R, 5.0);
-  std::size_t wi = 0;
-  double max_roll = 0, max_pitch = 0;
+  std::size_t seg = 0;  // segment wps[seg] -> wps[seg + 1]
+  const auto heading_of = [&](std::size_t k) {
+    return std::atan2(wps[k + 1].y - wps[k].y, wps[k + 1].x - wps[k].x);
+  };
+  double max_roll = 0, max_pitch = 0, max_xte = 0;
   std::vector<int> passed(buoys.size(), 0);
   int collisions = 0;
   std::vector<double> prev_dx(buoys.size());
@@ -300,36 +329,40 @@ void run_circuit(Runner& R) {
   const double start = R.t();
   bool stopped = false;
   while (R.t() - start < 400.0) {
-    const Waypoint& w = wps[wi];
+    const Eigen::Vector2d a(wps[seg].x, wps[seg].y), b(wps[seg + 1].x, wps[seg + 1].y);
     const Eigen::Vector2d p = R.s().p_WB.head<2>();
-    const Eigen::Vector2d d(w.x - p.x(), w.y - p.y());
-    const double psi = std::atan2(d.y(), d.x());
-    const bool last = wi + 1 == wps.size();
+    const Eigen::Vector2d d = b - a;
+    const double len = d.norm();
+    const Eigen::Vector2d u = d / len;
+    const Eigen::Vector2d r = p - a;
+    const double along = r.dot(u);
+    const double xte = u.x() * r.y() - u.y() * r.x();  // + : starboard of the path
+    const double psi_seg = heading_of(seg);
+    const bool last = seg + 2 == wps.size();
+    const double to_go = (b - p).norm();
     Helm h;
-    if (last && d.norm() < 40.0) {
+    if (last && to_go < 40.0) {
       // Braking: full reverse while still making way ahead, rudder straight (steering by
       // line of sight while the boat slows and backs swung it round at full rudder).
       h = {surge_kn(R.s()) > 1.0 ? -1.0 : 0.0, 0.0};
     } else {
-      h = R.hold(w.v_kn, psi);
+      h = R.hold(wps[seg + 1].v_kn, psi_seg - std::atan(xte / kLookaheadM));
     }
     R.step(h);
-    // Waypoint reached: within 8 m, or passed along the leg.
     if (!last) {
-      const Eigen::Vector2d q = R.s().p_WB.head<2>();
-      const Eigen::Vector2d prevw = wi ? Eigen::Vector2d(wps[wi - 1].x, wps[wi - 1].y)
-                                       : Eigen::Vector2d(-60.0, 0.0);
-      const Eigen::Vector2d leg = Eigen::Vector2d(w.x, w.y) - prevw;
-      const double along = (q - prevw).dot(leg) / std::max(leg.squaredNorm(), 1e-9);
-      if ((Eigen::Vector2d(w.x, w.y) - q).norm() < 8.0 || along > 1.0) ++wi;
-    } else if (d.norm() < 40.0 && speed_kn(R.s()) < 1.0) {
+      const double dpsi = std::fabs(wrap(heading_of(seg + 1) - psi_seg));
+      const double early = std::min(kTurnRadiusM * std::tan(0.5 * std::min(dpsi, 2.6)), 0.5 * len);
+      if (along >= len - early) ++seg;
+    } else if (to_go < 40.0 && speed_kn(R.s()) < 1.0) {
       stopped = true;
       break;
     }
     max_roll = std::max(max_roll, std::fabs(R.s().roll_rad()));
     max_pitch = std::max(max_pitch, std::fabs(R.s().pitch_rad()));
-    // Buoys: passed when the boat crosses abreast of it within 25 m; collision within 1.5 m.
     const Eigen::Vector2d q = R.s().p_WB.head<2>();
+    // How far the zig-zag swings out of the corridor (its corners are at |y| = 15 m).
+    if (seg > zz_first && seg < zz_last) max_xte = std::max(max_xte, std::fabs(q.y()));
+    // Buoys: passed when the boat crosses abreast of it within 25 m; collision within 1.5 m.
     for (std::size_t k = 0; k < buoys.size(); ++k) {
       const double dx = q.x() - buoys[k].x();
       if ((dx >= 0) != (prev_dx[k] >= 0) && std::fabs(q.y() - buoys[k].y()) < 25.0) {
@@ -349,6 +382,7 @@ void run_circuit(Runner& R) {
   add(R.res, "max_roll_deg", rad_to_deg(max_roll));
   add(R.res, "max_pitch_deg", rad_to_deg(max_pitch));
   add(R.res, "collisions", collisions);
+  add(R.res, "zigzag_max_abs_y_m", max_xte);
 }
 
 }  // namespace
@@ -397,7 +431,7 @@ ManeuverResult run_maneuver(const std::string& name, BoatModel& boat,
   if (name == "float") run_float(R);
   else if (name == "accel-0-25") run_accel(R);
   else if (name == "brake-25-0") run_brake(R);
-  else if (name == "cruise-20") run_cruise(R, 20.0, 40.0, 20.0);
+  else if (name == "cruise-20") run_cruise(R, 20.0, 30.0, 15.0);
   else if (name == "turn-15") run_turn(R);
   else if (name == "top-speed") run_top(R);
   else run_circuit(R);

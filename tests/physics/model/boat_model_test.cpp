@@ -21,6 +21,19 @@ using testing::box_boat;
 using testing::brio;
 using testing::run;
 
+// testing::no_drag plus the bottom friction of forces.hpp (9): nothing dissipates.
+void no_drag(BoatConfig& c) {
+  testing::no_drag(c);
+  c.forces.bottom_friction = 0.0;
+}
+
+std::string brio_text() {
+  std::ifstream f(testing::brio_path());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
 TEST(Waterline, CubeWetMatchesExactClipperOnRandomPlanes) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -102,7 +115,7 @@ double period(const std::vector<double>& x, double dt) {
 
 TEST(Stability, NaturalHeaveAndRollPeriodsPlausible) {
   BoatConfig c = brio();
-  testing::no_drag(c);
+  no_drag(c);
   FlatSea sea;
   BoatModel b(std::move(c), sea);
   // Equilibrium first (with drag), then displace.
@@ -198,7 +211,7 @@ double energy(const BoatModel& b) {
 
 TEST(Energy, BoundedWithoutDriveAndDrag) {
   BoatConfig c = box_boat(20, 10, 5, 0.1, 400.0);
-  testing::no_drag(c);
+  no_drag(c);
   c.forces.table_intervals = 64;
   FlatSea sea;
   BoatModel b(std::move(c), sea);
@@ -209,7 +222,7 @@ TEST(Energy, BoundedWithoutDriveAndDrag) {
   b.reset(s);
   // Equilibrium energy as the reference level: amplitude of the oscillation energy.
   BoatConfig ce = box_boat(20, 10, 5, 0.1, 400.0);
-  testing::no_drag(ce);
+  no_drag(ce);
   InitialState se;
   se.p_WB = Eigen::Vector3d(0, 0, 0.5 * 400.0 / 1025.0);
   BoatModel eq(std::move(ce), sea);
@@ -227,45 +240,125 @@ TEST(Energy, BoundedWithoutDriveAndDrag) {
   EXPECT_LT(worst, 0.03 * osc);
 }
 
-TEST(Convergence, Cubes549Versus4000) {
+// 549 against 4,000 cubes of the same RIB: afloat, and planing at full throttle (the hump is
+// crossed in both). The lattice puts the V bottom and the bow rise in steps of one cube, so a
+// coarse hull keeps some error; the bounds are what "converged enough for the 549-cube boat to
+// stand for the hull" means here (docs/physics.md, "Cube count").
+TEST(Convergence, Cubes549Versus4000AfloatAndPlaning) {
+  struct R {
+    double cubes, draft, trim_deg, kn, run_trim_deg, run_draft;
+  };
   auto run_cfg = [](std::size_t target) {
-    std::string yaml;
-    {
-      std::ifstream f(testing::brio_path());
-      std::stringstream ss;
-      ss << f.rdbuf();
-      yaml = ss.str();
-    }
+    std::string yaml = brio_text();
     const auto pos = yaml.find("target_cubes: 549");
     EXPECT_NE(pos, std::string::npos);
     yaml.replace(pos, 17, "target_cubes: " + std::to_string(target));
-    BoatConfig c = load_boat_string(yaml, testing::brio_path());
     FlatSea sea;
-    BoatModel b(std::move(c), sea);
-    run(b, {}, 30000);
-    const double draft = b.state().p_WB.z();
-    const double trim = b.state().pitch_rad();
-    // Throttle 0.1 (~740 rpm, displacement speed): the operating point this test was written
-    // for. With the part-throttle map of c3f2ae6, throttle 0.5 sits on the planing hump, where
-    // 549 and 4,000 cubes disagree (41 vs 26 kn after 20 s): a known limitation, docs/physics.md.
-    run(b, {0.1, 0.0}, 20000);
-    return std::array<double, 4>{draft, trim, b.state().speed_m_s(),
-                                 static_cast<double>(b.config().hull.size())};
+    BoatModel b(load_boat_string(yaml, testing::brio_path()), sea);
+    EXPECT_TRUE(run(b, {}, 10000));
+    R r{static_cast<double>(b.config().hull.size()), b.state().p_WB.z(),
+        rad_to_deg(b.state().pitch_rad()), 0, 0, 0};
+    EXPECT_TRUE(run(b, {1.0, 0.0}, 25000));
+    // Average of the last 2 s (a planing hull may oscillate a little in pitch).
+    for (int i = 0; i < 2000; ++i) {
+      EXPECT_TRUE(b.step({1.0, 0.0}, kNsPerMs).ok());
+      r.kn += b.state().speed_m_s() / kKnot_m_s / 2000.0;
+      r.run_trim_deg += rad_to_deg(b.state().pitch_rad()) / 2000.0;
+      r.run_draft += b.state().p_WB.z() / 2000.0;
+    }
+    return r;
   };
-  const auto a = run_cfg(549), b = run_cfg(4000);
-  std::printf("549 -> %g cubes: draft %.3f m, trim %.2f deg, speed %.2f kn; "
-              "4000 -> %g cubes: draft %.3f, trim %.2f, speed %.2f\n",
-              a[3], a[0], rad_to_deg(a[1]), a[2] / kKnot_m_s, b[3], b[0], rad_to_deg(b[1]),
-              b[2] / kKnot_m_s);
-  EXPECT_NEAR(a[0], b[0], 0.1 * b[0]);                   // draft within 10 %
-  EXPECT_NEAR(rad_to_deg(a[1]), rad_to_deg(b[1]), 1.5);   // trim within 1.5 deg
-  EXPECT_NEAR(a[2], b[2], 0.10 * b[2]);                   // speed at low throttle within 10 %
+  const R a = run_cfg(549), b = run_cfg(4000);
+  for (const R& r : {a, b})
+    std::printf("%5.0f cubes: float draft %.3f m trim %+.2f deg | full throttle %.1f kn, trim "
+                "%.2f deg, draft %.3f m\n",
+                r.cubes, r.draft, r.trim_deg, r.kn, r.run_trim_deg, r.run_draft);
+  EXPECT_NEAR(a.draft, b.draft, 0.10 * b.draft);      // afloat: draft within 10 %
+  EXPECT_NEAR(a.trim_deg, b.trim_deg, 1.0);           //         trim within 1 deg
+  EXPECT_GT(a.kn, 30.0);                              // both planing
+  EXPECT_GT(b.kn, 30.0);
+  EXPECT_NEAR(a.kn, b.kn, 0.15 * b.kn);               // planing: speed within 15 %
+  EXPECT_NEAR(a.run_trim_deg, b.run_trim_deg, 1.0);   //          trim within 1 deg
+  EXPECT_NEAR(a.run_draft, b.run_draft, 0.15 * b.run_draft);  // draft within 15 %
+}
+
+// Mechanisms of the planing forces (forces.hpp eqs. 7-9) at a prescribed state.
+ForceBreakdown planing_forces(BoatConfig c, double sideslip_m_s, double kn = 30.0,
+                              double trim_deg = 3.0, double draft_m = 0.2, Helm helm = {}) {
+  FlatSea sea;
+  BoatModel b(std::move(c), sea);
+  InitialState s;
+  s.p_WB = Eigen::Vector3d(0, 0, draft_m);
+  s.pitch_rad = deg_to_rad(trim_deg);
+  const double v = kn * kKnot_m_s;
+  // Horizontal flight path in W (no heave), plus a sideslip along y_B.
+  s.v_WB_B = Eigen::Vector3d(v * std::cos(s.pitch_rad), sideslip_m_s, v * std::sin(s.pitch_rad));
+  s.engine_rpm = 4000.0;
+  b.reset(s);
+  ForceResult r;
+  b.evaluate(b.rigid_state(), helm, 0, r);
+  return r.breakdown;
+}
+
+// In a starboard turn the stern slides out (to port): the flow meets the port half of the V,
+// whose panel force (normal to the panel) pushes the hull to starboard, towards the centre of
+// the turn. Its roll moment nearly cancels (the normal of a deadrise panel near the keel passes
+// close to the CoM); the bank into the turn comes from the outboard's side force, applied at
+// the propeller well below the CoM (measured in turn-15: +1.3 kN m propeller, -0.9 water,
+// ~0 lift; docs/physics.md).
+TEST(Planing, DeadrisePanelsPushTheHullIntoTheTurnAndThePropellerBanksIt) {
+  const ForceBreakdown slip = planing_forces(brio(), -1.5);
+  const ForceBreakdown straight = planing_forces(brio(), 0.0);
+  BoatConfig flat = brio();
+  flat.forces.planing_deadrise_rad = 0.0;
+  const ForceBreakdown flat_slip = planing_forces(flat, -1.5);
+  std::printf("side force of the lift: sideslip %.0f N, straight %.0f, flat bottom %.0f; roll "
+              "moment %.0f N m\n",
+              slip.lift.F_B.y(), straight.lift.F_B.y(), flat_slip.lift.F_B.y(), slip.lift.M_B.x());
+  EXPECT_GT(slip.lift.F_B.y(), 300.0);                 // to starboard: centripetal
+  EXPECT_LT(std::fabs(straight.lift.F_B.y()), 1.0);    // running straight the sides cancel
+  EXPECT_LT(std::fabs(flat_slip.lift.F_B.y()), 1.0);   // it needs the V
+  EXPECT_LT(std::fabs(straight.lift.M_B.x()), 1.0);
+  // Full starboard rudder: the thrust pushes the stern to port below the CoM: starboard down.
+  const BoatConfig c = brio();
+  const ForceBreakdown turn =
+      planing_forces(c, -1.5, 30.0, 3.0, 0.2, Helm{0.5, c.engine.max_rudder_rad});
+  std::printf("full starboard rudder: propeller side force %.0f N, roll moment %.0f N m\n",
+              turn.propeller.F_B.y(), turn.propeller.M_B.x());
+  EXPECT_LT(turn.propeller.F_B.y(), -500.0);
+  EXPECT_GT(turn.propeller.M_B.x(), 300.0);
+}
+
+TEST(Planing, StepLiftRaisesTheBowOnTheHump) {
+  // 12 kn, level, at the floating draft: the bow rise is in the water.
+  BoatConfig off = brio();
+  off.forces.planing_step_lift = 0.0;
+  const ForceBreakdown on_f = planing_forces(brio(), 0.0, 12.0, 0.0, 0.38);
+  const ForceBreakdown off_f = planing_forces(off, 0.0, 12.0, 0.0, 0.38);
+  std::printf("12 kn level: lift %.0f N (pitch %.0f N m) with step lift, %.0f N (%.0f) without\n",
+              -on_f.lift.F_B.z(), on_f.lift.M_B.y(), -off_f.lift.F_B.z(), off_f.lift.M_B.y());
+  EXPECT_LT(on_f.lift.F_B.z(), off_f.lift.F_B.z() - 200.0);  // more lift (up is -z)
+  EXPECT_GT(on_f.lift.M_B.y(), off_f.lift.M_B.y() + 500.0);  // bow up
+}
+
+TEST(Planing, BottomFrictionIsLinearInItsCoefficient) {
+  BoatConfig none = brio(), twice = brio();
+  none.forces.bottom_friction = 0.0;
+  twice.forces.bottom_friction *= 2.0;
+  const double f0 = planing_forces(none, 0.0).water.F_B.x();
+  const double f1 = planing_forces(brio(), 0.0).water.F_B.x();
+  const double f2 = planing_forces(twice, 0.0).water.F_B.x();
+  std::printf("water x force at 30 kn: %.0f N without friction, %.0f with C_f, %.0f with 2 C_f\n",
+              f0, f1, f2);
+  EXPECT_LT(f1, f0 - 300.0);  // friction drags the hull back
+  EXPECT_NEAR(f2 - f0, 2.0 * (f1 - f0), 1e-6 * std::fabs(f0) + 1e-6);
 }
 
 // Two cubes in a row along x, fully submerged and moving ahead: only the front face of the
 // front cube meets the water (the faces between them were removed at load).
 TEST(Faces, InteriorFaceGetsNoDrag) {
   BoatConfig c = brio();
+  c.forces.bottom_friction = 0.0;  // the face-normal drag only (friction: Planing.*)
   const double a = 0.2;
   c.hull = HullCubes::from_lattice(a, {{0, 0, 0}, {1, 0, 0}}, {0, 0}, {{"x", 1000.0, false}}, {},
                                    Eigen::Vector3d(0, 0, 0));
@@ -425,12 +518,6 @@ TEST(BadInput, BlowUpCaught) {
   EXPECT_EQ(b.step({}, kNsPerMs).status, StepStatus::kBlowUp);
 }
 
-std::string brio_text() {
-  std::ifstream f(testing::brio_path());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
   EXPECT_NE(p, std::string::npos) << from;
@@ -456,10 +543,16 @@ TEST(BadConfig, RefusedAtLoadWithFileAndKey) {
   expect_refused(replaced(t, "[5000, 500]", "[5000, .nan]"), "full_throttle_torque_rpm_N_m");
   expect_refused(replaced(t, "[5000, 500]", "[1000, 500]"), "full_throttle_torque_rpm_N_m");
   expect_refused(replaced(t, "[2000, 0.9]", "[300, 0.9]"), "efficiency_rpm");
-  expect_refused(replaced(t, "planing_lift: 2.0", "planing_lift: 2.0\n  planing_lfit: 1"),
+  expect_refused(replaced(t, "planing_lift: 0.4", "planing_lift: 0.4\n  planing_lfit: 1"),
                  "planing_lfit");
   expect_refused(replaced(t, "water_density_kg_m3: 1025", "water_density_kg_m3: -1"),
                  "water_density_kg_m3");
+  expect_refused(replaced(t, "planing_deadrise_deg: 22", "planing_deadrise_deg: 60"),
+                 "planing_deadrise_deg");
+  expect_refused(replaced(t, "bottom_friction_coefficient: 0.0075",
+                          "bottom_friction_coefficient: .nan"),
+                 "bottom_friction_coefficient");
+  expect_refused(replaced(t, "thrust_trim_deg: 6", "thrust_trim_deg: 40"), "thrust_trim_deg");
 }
 
 // The boat-following SeaPatch (BoatConfig::SeaSampling::kPatch, 0.25 m, refreshed every step)

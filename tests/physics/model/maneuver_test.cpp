@@ -31,7 +31,10 @@ TEST(Calibration, TopSpeedAndRpmInBand) {
   EXPECT_LE(r.figure("top_speed_kn"), 42.0);
   EXPECT_GE(r.figure("rpm"), 5600.0);
   EXPECT_LE(r.figure("rpm"), 6200.0);
-  EXPECT_GT(r.figure("trim_deg"), 0.0);  // bow up when planing
+  // Bow up when planing (forces.hpp: lift ~ trim, so it needs an angle of attack). A real RIB
+  // runs at 3-5 deg; the model reaches ~2.7 (docs/physics.md, "Not reached").
+  EXPECT_GT(r.figure("trim_deg"), 2.0);
+  EXPECT_LT(r.figure("trim_deg"), 6.0);
 }
 
 TEST(Calibration, ZeroTo25KnotsIn4To8Seconds) {
@@ -39,6 +42,10 @@ TEST(Calibration, ZeroTo25KnotsIn4To8Seconds) {
   ASSERT_TRUE(r.completed) << r.note;
   EXPECT_GE(r.figure("time_to_25kn_s"), 4.0);
   EXPECT_LE(r.figure("time_to_25kn_s"), 8.0);
+  // Over the hump the bow rises (step lift at the bow, forces.hpp (8)) more than it runs at
+  // top speed (~2.7 deg): the trim peaks below planing speed and falls as the bow comes out.
+  EXPECT_GT(r.figure("max_trim_deg"), 3.0);
+  EXPECT_LT(r.figure("max_trim_deg"), 12.0);
 }
 
 TEST(Maneuvers, BrakeStopsAndTurnCloses) {
@@ -50,7 +57,11 @@ TEST(Maneuvers, BrakeStopsAndTurnCloses) {
   ASSERT_TRUE(t.completed) << t.note;
   EXPECT_GT(t.figure("turn_diameter_m"), 8.0);
   EXPECT_LT(t.figure("turn_diameter_m"), 80.0);
-  EXPECT_GT(t.figure("roll_deg"), 0.0);  // a RIB banks into a starboard turn (starboard down)
+  // A RIB banks into the turn (+ = starboard down in a starboard turn): the outboard's side
+  // force acts well below the CoM and outweighs the outward heel of the hull's lateral water
+  // force. Real RIBs: 5-15 deg; the model ~3 deg at 15 kn (docs/physics.md).
+  EXPECT_GT(t.figure("roll_deg"), 2.0);
+  EXPECT_LT(t.figure("roll_deg"), 20.0);
 }
 
 // The speed autopilot holds 20 kn (was 18.9 kn while the engine was bistable at mid throttle).
@@ -71,6 +82,10 @@ TEST(Maneuvers, BuoyCircuitCompletesWithoutCollision) {
   EXPECT_LT(r.figure("duration_s"), 400.0);
   EXPECT_GT(r.figure("max_roll_deg"), 0.0);
   EXPECT_TRUE(std::isfinite(r.figure("max_pitch_deg")));
+  // The zig-zag's corners are at |y| = 15 m (lines at 10 m): path following keeps the swing
+  // within a few metres of them (line of sight to waypoints swung out to ~40 m).
+  EXPECT_GT(r.figure("zigzag_max_abs_y_m"), 12.0);
+  EXPECT_LT(r.figure("zigzag_max_abs_y_m"), 22.0);
 }
 
 TEST(Maneuvers, UnknownNameRefused) {
