@@ -93,8 +93,9 @@ def plot_record(path, prefix):
     axs[1].set_ylabel("platform command")
     for i in range(6):
         axs[2].plot(t, r[f"leg{i}_m"], lw=1, label=f"leg {i} cmd")
-        if np.isfinite(r[f"act{i}_m"]).any():
-            axs[2].plot(t, r[f"act{i}_m"], "--", lw=0.8, color=f"C{i}")
+        act = np.where(r[f"act{i}_m"] > 0, r[f"act{i}_m"], np.nan)  # 0 = no feedback yet
+        if np.isfinite(act).any():
+            axs[2].plot(t, act, "--", lw=0.8, color=f"C{i}")
     axs[2].set_ylabel("leg length (m)\n(dashed: drive feedback)")
     axs[2].set_xlabel("sim time (s)")
     fig.tight_layout()

@@ -25,6 +25,7 @@ DRIVES_PRIO=${WAVECUE_MAIN_DRIVES_PRIO:-79}
 PY=/usr/bin/python3; [ -x "$PY" ] || PY=python3   # Debian python3-matplotlib lives there
 mkdir -p "$OUT"
 rm -f "$OUT"/run.rec "$OUT"/run.csv "$OUT"/candump.log "$OUT"/*.json "$OUT"/*.png "$OUT"/*.txt
+trap 'rm -f "$OUT/canlog.ready"' EXIT
 
 # Runs inside the bench (vcan0 exists there).
 INNER=$(cat <<SCRIPT
