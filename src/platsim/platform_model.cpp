@@ -72,6 +72,7 @@ const PlatsimSample& PlatformModel::reset(const LegMotion& legs, double t0_s, co
   const Eigen::Quaterniond q(R);
   const Eigen::Vector3d p(guess.x_m, guess.y_m, guess.z_m - pf_.home_height_m);
   out_.pose = guess;  // FK guess for the comparison
+  last_good_pose_ = guess;
   sim_->reset(t0_s, knot(legs), v3(p), {q.w(), q.x(), q.y(), q.z()});
   last_ = legs;
   convert(true);
@@ -84,7 +85,7 @@ const PlatsimSample& PlatformModel::step_to(double t_s, const LegMotion& target)
   if (!ok) {
     // Re-assemble at the target from the last good pose (counted): the replay goes on.
     ++failures_;
-    const PlatformPose guess = out_.pose;
+    const PlatformPose guess = last_good_pose_;
     sim_->reset(t_s, knot(target), v3(Eigen::Vector3d(guess.x_m, guess.y_m, guess.z_m - pf_.home_height_m)),
                 [&] {
                   const Eigen::Quaterniond q(kinematics::rotation_of(guess));
@@ -126,6 +127,7 @@ void PlatformModel::convert(bool ok) {
     out_.fk_error_m = out_.fk_error_rad = std::numeric_limits<double>::quiet_NaN();
   }
   out_.ok = ok && r.ok;
+  if (out_.ok) last_good_pose_ = out_.pose;
 }
 
 LegMotion leg_motion_at(const std::vector<LegLengths>& legs, std::size_t k, double T) noexcept {

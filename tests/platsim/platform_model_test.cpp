@@ -258,6 +258,32 @@ TEST(PlatsimReplay, ForceLimitSetTooLowIsReported) {
   EXPECT_EQ(s.limit_N, 500.0);
 }
 
+// A NaN target is refused (ok = false, counted) and the next good target recovers.
+TEST(PlatsimReplay, NanTargetIsCountedAndRecovered) {
+  const auto pf = platform();
+  const kinematics::Stewart kin(pf);
+  PlatformModel model(pf, dynamics());
+  model.reset(at_rest(kin.home_legs()));
+  ASSERT_TRUE(model.step_to(0.001, at_rest(kin.home_legs())).ok);
+  LegMotion bad = at_rest(kin.home_legs());
+  bad.l_m[3] = std::nan("");
+  EXPECT_FALSE(model.step_to(0.002, bad).ok);
+  EXPECT_EQ(model.failures(), 1);
+  const PlatsimSample* s = &model.step_to(0.003, at_rest(kin.home_legs()));
+  for (int k = 4; k < 10 && !s->ok; ++k) s = &model.step_to(k * 1e-3, at_rest(kin.home_legs()));
+  EXPECT_TRUE(s->ok);
+  EXPECT_LT(s->p_FP_F.z() + pf.home_height_m, 1e-9);
+  EXPECT_GT(s->force_N[0], 1000.0);
+}
+
+// Leg CoMs beyond the retracted length are refused when the model is built.
+TEST(PlatsimConfig, LegComBeyondRetractedLengthRefused) {
+  const auto pf = platform();
+  auto d = dynamics();
+  d.cylinder.com_m = pf.leg_min_m + 0.01;
+  EXPECT_THROW(PlatformModel(pf, d), std::runtime_error);
+}
+
 TEST(PlatsimReplay, LegMotionFromSamplesIsCentralDifference) {
   std::vector<LegLengths> l(3);
   for (int i = 0; i < 6; ++i) {

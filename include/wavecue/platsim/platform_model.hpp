@@ -98,7 +98,10 @@ class PlatformModel {
   /// default; wavecue's FK is not used). Returns the first sample.
   const PlatsimSample& reset(const LegMotion& legs, double t0_s = 0.0,
                              const PlatformPose& guess = {});
-  /// Integrates to t_s (> current time) with the legs reaching `target` there.
+  /// Integrates to t_s (> current time) with the legs reaching `target` there. A step Simbody
+  /// cannot complete (NaN target, singular pose) returns ok = false, is counted in failures(),
+  /// and the model is re-assembled at the target from the last good pose, so the next good
+  /// target recovers.
   const PlatsimSample& step_to(double t_s, const LegMotion& target);
   const PlatsimSample& sample() const noexcept { return out_; }
   long integrator_steps() const;
@@ -113,6 +116,7 @@ class PlatformModel {
   kinematics::Stewart kin_;
   DynamicsConfig dyn_;
   LegMotion last_{};
+  PlatformPose last_good_pose_{};  // re-assembly guess after a failed step
   long failures_ = 0;
   std::unique_ptr<detail::SimbodyStewart> sim_;
   PlatsimSample out_{};
