@@ -9,9 +9,16 @@
 namespace wavecue::physics {
 namespace {
 
+// The default boat, voxelised once per process (loading it is ~1 s of a test's time here);
+// run_maneuver() resets the model, so every manoeuvre starts from the same state.
+const BoatConfig& brio_config() {
+  static const BoatConfig c = testing::brio();
+  return c;
+}
+
 ManeuverResult run_named(const std::string& name) {
   FlatSea sea;
-  BoatModel b(testing::brio(), sea);
+  BoatModel b(brio_config(), sea);
   ManeuverResult r = run_maneuver(name, b);
   for (const auto& [k, v] : r.figures) std::printf("%s %s = %.3f\n", name.c_str(), k.c_str(), v);
   return r;
@@ -90,7 +97,7 @@ TEST(Maneuvers, BuoyCircuitCompletesWithoutCollision) {
 
 TEST(Maneuvers, UnknownNameRefused) {
   FlatSea sea;
-  BoatModel b(testing::brio(), sea);
+  BoatModel b(brio_config(), sea);
   EXPECT_THROW(run_maneuver("loop-the-loop", b), std::invalid_argument);
 }
 
