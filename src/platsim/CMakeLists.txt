@@ -1,8 +1,4 @@
 # Multibody model of the Stewart platform (Simbody), for certification replays and tests.
-# Until `platsim` is in the list of src/CMakeLists.txt this folder is added by src/certify.
-if(TARGET wavecue_platsim)
-  return()
-endif()
 # Simbody 3.7's headers do not compile as C++20: the Simbody part is its own C++17 library with a
 # plain std-only interface (simbody_stewart.hpp); the public library is C++20 like the rest.
 add_library(wavecue_platsim_simbody STATIC simbody_stewart.cpp)

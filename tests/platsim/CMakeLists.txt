@@ -1,7 +1,4 @@
-# Added from src/platsim/CMakeLists.txt until `platsim` is in tests/CMakeLists.txt's list.
-if(TARGET platsim_test OR NOT TARGET wavecue_platsim)
-  return()
-endif()
+# The platform's multibody model (src/platsim).
 wavecue_test(platsim_test SOURCES platform_model_test.cpp config_test.cpp DEPS wavecue::platsim)
 # The battery's force check end to end (certify links platsim).
 if(TARGET wavecue_certify)
