@@ -17,7 +17,7 @@ namespace wavecue::app {
 void add_safety_commands(CLI::App& app) {
   auto* c = app.add_subcommand("certify", "run the certification battery (safety layer limits)");
   struct Opts {
-    std::string scenarios, report, platform, safety, cueing;
+    std::string scenarios, report, platform, safety, cueing, forces, dynamics;
   };
   static Opts o;
   o.scenarios = "config/scenarios";
@@ -29,8 +29,18 @@ void add_safety_commands(CLI::App& app) {
   c->add_option("--platform", o.platform, "platform config")->capture_default_str();
   c->add_option("--safety", o.safety, "safety config")->capture_default_str();
   c->add_option("--cueing", o.cueing, "cueing config")->capture_default_str();
+  c->add_option("--forces", o.forces,
+                 "actuator force check through the platform's multibody model: scenario (those with "
+                 "a forces: block; default, or $WAVECUE_CERTIFY_FORCES), all, none")
+      ->check(CLI::IsMember({"scenario", "all", "none"}));
+  c->add_option("--dynamics", o.dynamics, "platform dynamics config (default config/platform/dynamics.yaml)");
   c->callback([] {
-    const auto res = certify::run_battery(o.scenarios, o.report, o.platform, o.safety, o.cueing);
+    auto bo = certify::BatteryOptions::from_environment();
+    if (o.forces == "all") bo.forces = certify::ForceCheck::kAll;
+    if (o.forces == "none") bo.forces = certify::ForceCheck::kNone;
+    if (o.forces == "scenario") bo.forces = certify::ForceCheck::kScenario;
+    if (!o.dynamics.empty()) bo.dynamics_file = o.dynamics;
+    const auto res = certify::run_battery(o.scenarios, o.report, o.platform, o.safety, o.cueing, bo);
     int failed = 0;
     for (const auto& r : res) {
       std::printf("%-28s %8llu cycles  %-5s  %s\n", r.name.c_str(),
