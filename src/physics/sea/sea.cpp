@@ -115,7 +115,7 @@ struct ChunkOut {
 // kSlopes = false skips the gradient and Jacobian sums (6 of the 10 per component and point)
 // when the caller did not ask for slopes (the boat model and the SeaLattice never do).
 template <bool kSlopes>
-inline void gerstner_chunk_impl(const KernelIn& in, std::size_t m, const double* __restrict x,
+__attribute__((always_inline)) inline void gerstner_chunk_impl(const KernelIn& in, std::size_t m, const double* __restrict x,
                                 const double* __restrict y, ChunkOut& o) noexcept {
   double x0[kChunk], y0[kChunk], dx[kChunk], dy[kChunk];
   for (std::size_t j = 0; j < m; ++j) {

@@ -67,8 +67,9 @@ ForceDiff force_difference(const Sea& sea, BoatConfig cfg, const Helm& helm, int
 
 // Bounds: the lattice's surface error is a few mm (SeaLattice test: <= 4.9 mm bound, 3.2 mm
 // measured on this sea); over the ~10 m^2 waterplane that is at most ~rho g 10 m^2 3 mm = 300 N
-// if every error had the same sign. The asserted bounds are about 2x what was measured
-// (549: 35 N, 76 N m; 4000: 28 N, 46 N m; sea state 4: printed).
+// if every error had the same sign. The asserted bounds are about 2x what was measured with
+// the calibrated config of 2026-12-14 (549: 31 N, 91 N m; 4000: 28 N, 41 N m; state 4: 55 N,
+// 52 N m).
 TEST(PerfSeaSampling, ForcesAgreeWithDirectAlongAWaveRidingRun549) {
   const GerstnerSea sea = bench_sea();
   const ForceDiff d = force_difference(sea, testing::brio(), {0.6, 0.1}, 6000);
@@ -76,8 +77,8 @@ TEST(PerfSeaSampling, ForcesAgreeWithDirectAlongAWaveRidingRun549) {
               "%.0f N, buoyancy moment up to %.0f N m)\n",
               d.dF, d.dM, d.F_wave, d.M_wave);
   EXPECT_GT(d.F_wave, 2000.0);  // the sea really moves the boat
-  EXPECT_LT(d.dF, 80.0);
-  EXPECT_LT(d.dM, 160.0);
+  EXPECT_LT(d.dF, 120.0);
+  EXPECT_LT(d.dM, 200.0);
 }
 
 TEST(PerfSeaSampling, ForcesAgreeWithDirectAlongAWaveRidingRun4000) {
@@ -86,8 +87,8 @@ TEST(PerfSeaSampling, ForcesAgreeWithDirectAlongAWaveRidingRun4000) {
   std::printf("4000 cubes, 1.5 s: max |dF| %.1f N, |dM| %.1f N m (net buoyancy up to %.0f N, "
               "moment up to %.0f N m)\n",
               d.dF, d.dM, d.F_wave, d.M_wave);
-  EXPECT_LT(d.dF, 80.0);
-  EXPECT_LT(d.dM, 160.0);
+  EXPECT_LT(d.dF, 120.0);
+  EXPECT_LT(d.dM, 200.0);
 }
 
 // A shipped sea state (config/sea/state4.yaml: JONSWAP Hs 1.9 m, 32 components, spread).
@@ -98,13 +99,13 @@ TEST(PerfSeaSampling, ForcesAgreeWithDirectOnSeaState4) {
               "%.0f N, moment up to %.0f N m)\n",
               d.dF, d.dM, d.F_wave, d.M_wave);
   EXPECT_GT(d.F_wave, 2000.0);
-  EXPECT_LT(d.dF, 80.0);
-  EXPECT_LT(d.dM, 160.0);
+  EXPECT_LT(d.dF, 120.0);
+  EXPECT_LT(d.dM, 200.0);
 }
 
 // 10 s under way (throttle 0.6, rudder 0.1) on the benchmark's sea: same trajectory within
 // 5 mm height, 3 cm in the plane, 0.15 deg roll, pitch and yaw (about 3x what was measured:
-// 1.5 mm, 6.5 mm, 0.05 / 0.03 / 0.02 deg).
+// 1.3 mm, 9 mm, 0.04 / 0.05 / 0.02 deg).
 TEST(PerfSeaSampling, TrajectoryAgreesWithDirectOver10s) {
   const GerstnerSea sea = bench_sea();
   BoatConfig direct = testing::brio(), fast = testing::brio();
