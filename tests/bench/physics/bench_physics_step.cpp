@@ -1,7 +1,7 @@
 // Boat-model step time against cube count (the paper's figure 2, measured): one core, 1 ms
 // steps of BoatModel::step() with the default Brio 620 config re-voxelised to N cubes, on a
 // flat sea and on a 16-component Gerstner sea (Hs 1 m). Counters: ns per cube, heap
-// allocations per step (must be 0), whether the SeaPatch sampled the sea. Targets: 549 cubes <= 20 us, 20,000 <= 500 us.
+// allocations per step (must be 0), whether the sea came from a grid (SeaLattice/SeaPatch). Targets: 549 cubes <= 20 us, 20,000 <= 500 us.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -64,17 +64,24 @@ const GerstnerSea& gerstner16() {
   }();
   return sea;
 }
-// Default sampling (kAuto: the SeaPatch once it has at most half as many nodes as cubes).
+// Default sampling (kAuto: the world-fixed SeaLattice on a wavy sea, docs/physics.md "Speed").
 void BM_StepGerstner16(benchmark::State& st) { run(st, gerstner16()); }
-// The wave sum at every cube (the cost the patch saves).
+// The wave sum at every cube (the cost the lattice saves).
 void BM_StepGerstner16Direct(benchmark::State& st) {
   run(st, gerstner16(), BoatConfig::SeaSampling::kDirect);
+}
+
+// A shipped sea state (config/sea/state4.yaml: JONSWAP Hs 1.9 m, 32 components, spreading).
+void BM_StepSeaState4(benchmark::State& st) {
+  static const std::shared_ptr<Sea> sea = load_sea_file(source_dir() + "/config/sea/state4.yaml");
+  run(st, *sea);
 }
 
 #define CUBES ->Arg(100)->Arg(300)->Arg(549)->Arg(1000)->Arg(4000)->Arg(20000)->Arg(100000)
 BENCHMARK(BM_StepFlat) CUBES ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepGerstner16) CUBES ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepGerstner16Direct) CUBES ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepSeaState4)->Arg(549)->Arg(20000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
