@@ -69,7 +69,7 @@ int format_line(char* buf, std::size_t cap, time_ns t, const std::string& iface,
 }
 
 void canlog(const std::string& ifaces, const std::string& out_path, int drain_ms, double duration_s,
-            int rcvbuf_kib) {
+            int rcvbuf_kib, const std::string& ready_path) {
   std::vector<std::string> names;
   for (std::size_t p = 0; p <= ifaces.size();) {
     const std::size_t q = std::min(ifaces.find(',', p), ifaces.size());
@@ -93,6 +93,12 @@ void canlog(const std::string& ifaces, const std::string& out_path, int drain_ms
   std::FILE* f = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "w");
   if (!f) throw std::runtime_error("canlog: cannot write '" + out_path + "'");
 
+  // Tell a script that every socket is bound (frames sent from now on are in the log).
+  if (!ready_path.empty()) {
+    std::FILE* r = std::fopen(ready_path.c_str(), "w");
+    if (!r) throw std::runtime_error("canlog: cannot write --ready '" + ready_path + "'");
+    std::fclose(r);
+  }
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigaction(SIGINT, &sa, nullptr);
@@ -168,7 +174,7 @@ void canlog(const std::string& ifaces, const std::string& out_path, int drain_ms
 
 void add_canlog_commands(CLI::App& app) {
   auto* c = app.add_subcommand("canlog", "record CAN interfaces as a candump -L log (batched reads)");
-  static std::string ifaces, out = "-";
+  static std::string ifaces, out = "-", ready;
   static int drain_ms = 10, rcvbuf_kib = 1024;
   static double duration_s = 0;
   c->add_option("--can", ifaces, "interface(s): vcan0[,vcan1]")->required();
@@ -177,7 +183,8 @@ void add_canlog_commands(CLI::App& app) {
   c->add_option("--rcvbuf-kib", rcvbuf_kib, "socket receive buffer, KiB (frames kept between reads)")
       ->check(CLI::Range(64, 65536));
   c->add_option("--duration-s", duration_s, "stop after this long (default: on SIGINT/SIGTERM)");
-  c->callback([] { canlog(ifaces, out, drain_ms, duration_s, rcvbuf_kib); });
+  c->add_option("--ready", ready, "create this file once every interface is being recorded");
+  c->callback([] { canlog(ifaces, out, drain_ms, duration_s, rcvbuf_kib, ready); });
 }
 
 }  // namespace wavecue::app
