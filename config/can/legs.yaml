@@ -11,7 +11,11 @@ leg:
   end_stop_fault_speed_m_s: 0.05
   soft_limit_margin_m: 0.010
   watchdog_ms: 20                # SYNC/RPDO silence before the drive quick-stops itself
-                                 # (raised to 4 cycle periods if the cycle is stretched)
+                                 # (with a stretched cycle: max(this, N periods), N from
+                                 # `wavecue drives --watchdog-cycles`, default 20)
+  extrapolate_missed_sync: true  # a missed SYNC: the reference goes on along its last slope
+                                 # (inside the software limits) until the next SYNC or the
+                                 # watchdog; false: hold the last target
   step_s: 0.0002
 initial_stroke_m: [0.020, 0.030, 0.040, 0.050, 0.060, 0.070]   # parked, per leg
 inject: []    # e.g. [{at_ms: 5000, leg: 2, kind: fault, param: 8976}]  (8976 = 0x2310)

@@ -7,6 +7,9 @@ target_link_libraries(wavecue_bench_syscalls PRIVATE wavecue_can wavecue_warning
 # The bench script itself: status/arguments/output, interfaces, native mode (nested in UML),
 # bad usage, a kernel ending without status, a hung command, nothing left behind.
 add_test(NAME hil_bench_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/selftest.sh)
-set_tests_properties(hil_bench_selftest PROPERTIES ENVIRONMENT WAVECUE_BENCH_TIMEOUT=500)
+# Artifacts in <build>/hil-artifacts/bench/: selftest.txt, and for the case with CAN traffic
+# the bench's candump -L log, bench.json and output.txt (script/).
+set_tests_properties(hil_bench_selftest PROPERTIES ENVIRONMENT
+  "WAVECUE_BENCH_TIMEOUT=500;WAVECUE_HIL_ARTIFACTS=${CMAKE_BINARY_DIR}/hil-artifacts/bench")
 set_tests_properties(hil_bench_selftest PROPERTIES LABELS hil TIMEOUT 600
   RESOURCE_LOCK vcan_bench RUN_SERIAL TRUE WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,17 @@
 #   --mem SIZE               WAVECUE_BENCH_MEM (default 512M): user-mode-linux memory
 #   --txqueuelen N           WAVECUE_BENCH_TXQLEN (default: the kernel's): vcan0/vcan1 txqueuelen
 #   --verbose                WAVECUE_BENCH_VERBOSE=1: show the kernel console and timings
+#   --artifacts DIR          WAVECUE_BENCH_ARTIFACTS: keep the run's bench.json (mode, timings,
+#                            status, command), output.txt and a `candump -L any` log of every
+#                            frame on every CAN interface (candump.log; WAVECUE_BENCH_CANDUMP=0
+#                            for none, when the command keeps its own logs) in DIR
+#   WAVECUE_BENCH_NICE       host niceness of the user-mode-linux kernel (default -10 when
+#                            root: it stands for real-time hardware and must not wait behind
+#                            compiles; it sleeps most of the time). 0 = leave it alone.
+#   WAVECUE_BENCH_RTPRIO     once booted (the command started), the kernel's host processes
+#                            go SCHED_FIFO at this priority (default 10 where permitted; 0 =
+#                            no): a loaded host otherwise stalls the whole bench for 50-300 ms.
+#                            The boot stays at normal policy (it is CPU-bound for seconds).
 # Exit status: the command's; 124 if it timed out; 125 if the bench itself failed (no kernel,
 # no status: the kernel died, modules missing, ...). The bench prints one line on stderr:
 #   wavecue-bench: mode=uml boot_s=3.9 run_s=1.2 status=0
@@ -34,6 +45,10 @@ TIMEOUT_S=${WAVECUE_BENCH_TIMEOUT:-270}
 MEM=${WAVECUE_BENCH_MEM:-512M}
 TXQLEN=${WAVECUE_BENCH_TXQLEN:-}
 VERBOSE=${WAVECUE_BENCH_VERBOSE:-0}
+ART=${WAVECUE_BENCH_ARTIFACTS:-}
+CANDUMP=${WAVECUE_BENCH_CANDUMP:-1}
+NICE=${WAVECUE_BENCH_NICE:--10}
+RTPRIO=${WAVECUE_BENCH_RTPRIO:-10}
 UML=${WAVECUE_UML:-/usr/bin/linux.uml}
 SCRIPT=""
 HAVE_SCRIPT=0
@@ -49,6 +64,7 @@ while [ $# -gt 0 ]; do
     --mem) MEM=${2:?}; shift 2 ;;
     --txqueuelen) TXQLEN=${2:?}; shift 2 ;;
     --verbose|-v) VERBOSE=1; shift ;;
+    --artifacts) ART=${2:?--artifacts needs a directory}; shift 2 ;;
     --sh) SCRIPT=${2?--sh needs a script}; HAVE_SCRIPT=1; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     --) shift; break ;;
@@ -59,6 +75,14 @@ done
 case "$MODE" in native|uml|auto) ;; *) die "WAVECUE_BENCH/--mode must be native, uml or auto, not '$MODE'" ;; esac
 case "$TIMEOUT_S" in ''|*[!0-9]*) die "timeout must be whole seconds, not '$TIMEOUT_S'" ;; esac
 if [ -n "$TXQLEN" ]; then case "$TXQLEN" in *[!0-9]*) die "txqueuelen must be a number, not '$TXQLEN'" ;; esac; fi
+case "$NICE" in ''|*[!0-9-]*) die "WAVECUE_BENCH_NICE must be a number, not '$NICE'" ;; esac
+# Nested benches (the selftest's native run inside UML) do not write over the outer artifacts.
+unset WAVECUE_BENCH_ARTIFACTS
+if [ -n "$ART" ]; then
+  mkdir -p "$ART" || die "cannot make the artifacts directory $ART"
+  ART=$(readlink -f "$ART")
+  rm -f "$ART/candump.log" "$ART/bench.json" "$ART/output.txt"
+fi
 if [ "$HAVE_SCRIPT" = 0 ]; then
   [ $# -ge 1 ] || { usage >&2; die "give a BINARY to run or --sh 'SCRIPT'"; }
   case "$1" in */*) BIN=$(readlink -f "$1") ;; *) BIN=$(command -v "$1" || true) ;; esac
@@ -102,7 +126,7 @@ EOF
 }
 
 # The command itself, as a bash fragment (arguments quoted exactly).
-command_text() {
+bare_command_text() {
   if [ "$HAVE_SCRIPT" = 1 ]; then
     printf '%s\n' "$SCRIPT"
   else
@@ -110,6 +134,29 @@ command_text() {
     for a in "${ARGS[@]}"; do printf ' %q' "$a"; done
     printf '\n'
   fi
+}
+# With artifacts: candump -L of every CAN interface (`any`: also those the command makes)
+# around the command, in a subshell so the command's own `exit` still ends the recording.
+command_text() {
+  if [ -n "$ART" ] && [ "$CANDUMP" != 0 ] && command -v candump >/dev/null; then
+    printf 'candump -L any > %q 2>/dev/null &\n_wcb_cd=$!\nsleep 0.2\n(\n' "$ART/candump.log"
+    bare_command_text
+    printf ')\n_wcb_rc=$?\nsleep 0.1; kill -INT $_wcb_cd 2>/dev/null; wait $_wcb_cd 2>/dev/null\nexit $_wcb_rc\n'
+  else
+    bare_command_text
+  fi
+}
+
+# bench.json in the artifacts directory: MODE BOOT RUN TOTAL STATUS
+write_artifacts() {
+  [ -n "$ART" ] || return 0
+  local frames=null
+  [ -f "$ART/candump.log" ] && frames=$(wc -l < "$ART/candump.log")
+  local cmd
+  cmd=$(bare_command_text | head -c 2000 | sed 's/\\/\\\\/g; s/"/\\"/g' | tr '\n' ' ')
+  printf '{"mode": "%s", "boot_s": "%s", "run_s": "%s", "total_s": "%s", "status": %s, "date_utc": "%s", "host_load": "%s", "uml_nice": "%s", "candump_frames": %s, "command": "%s"}\n' \
+    "$1" "$2" "$3" "$4" "$5" "$(date -u +%FT%TZ)" "$(cut -d' ' -f1-3 /proc/loadavg)" "$NICE/fifo:$(cat "$WORK/rt_applied" 2>/dev/null || echo 0)" "$frames" "$cmd" \
+    > "$ART/bench.json"
 }
 
 now_ns() { date +%s%N; }
@@ -138,15 +185,22 @@ $(setup_ifaces)
 ) || { echo 'wavecue-bench: could not create vcan0/vcan1 in the namespace' >&2; exit 125; }
 $(command_text)"
   t0=$(now_ns)
-  timeout -k 5 "$TIMEOUT_S" "${u[@]}" bash -c "$body"
-  rc=$?
+  if [ -n "$ART" ]; then
+    timeout -k 5 "$TIMEOUT_S" "${u[@]}" bash -c "$body" 2>&1 | tee "$ART/output.txt"
+    rc=${PIPESTATUS[0]}
+  else
+    timeout -k 5 "$TIMEOUT_S" "${u[@]}" bash -c "$body"
+    rc=$?
+  fi
   t1=$(now_ns)
   if [ $rc = 124 ] || [ $rc = 137 ]; then
     echo "wavecue-bench: TIMEOUT: the command ran longer than ${TIMEOUT_S} s and was killed" >&2
     rc=124
   fi
-  printf 'wavecue-bench: mode=native boot_s=0 run_s=%s status=%s\n' \
-    "$(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.3f",(b-a)/1e9}')" "$rc" >&2
+  local run
+  run=$(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.3f",(b-a)/1e9}')
+  printf 'wavecue-bench: mode=native boot_s=0 run_s=%s status=%s\n' "$run" "$rc" >&2
+  write_artifacts native 0 "$run" "$run" "$rc"
   exit $rc
 }
 
@@ -236,17 +290,32 @@ EOF
   local t0 t1 rc
   t0=$(now_ns)
   # timeout runs UML in its own process group and kills the whole group when it expires.
-  TMPDIR=$memdir timeout -k 5 "$TIMEOUT_S" "$UML" "mem=$MEM" rootfstype=hostfs rootflags=/ rw \
+  local nice_cmd=()
+  if [ "$NICE" != 0 ] && [ "$(id -u)" = 0 ]; then nice_cmd=(nice -n "$NICE"); fi
+  TMPDIR=$memdir "${nice_cmd[@]}" timeout -k 5 "$TIMEOUT_S" "$UML" "mem=$MEM" rootfstype=hostfs rootflags=/ rw \
     quiet init="$WORK/init.sh" con=null con0=fd:0,fd:1 \
     < /dev/null > "$WORK/console.log" 2>&1 &
   UML_PID=$!
+  local rt_watch=""
+  if [ "$RTPRIO" != 0 ] && command -v chrt >/dev/null && chrt -f "$RTPRIO" true 2>/dev/null; then
+    # After boot: every host process of this kernel (its process group; those it makes later
+    # inherit the policy from the kernel's own) to SCHED_FIFO.
+    ( while [ ! -f "$WORK/t_start" ]; do kill -0 "$UML_PID" 2>/dev/null || exit 0; sleep 0.2; done
+      for p in $(pgrep -g "$UML_PID"); do chrt -f -p "$RTPRIO" "$p" >/dev/null 2>&1; done
+      echo "$RTPRIO" > "$WORK/rt_applied" ) &
+    rt_watch=$!
+  fi
   wait "$UML_PID"
   rc=$?
+  [ -n "$rt_watch" ] && { kill "$rt_watch" 2>/dev/null; wait "$rt_watch" 2>/dev/null; }
   t1=$(now_ns)
   UML_PID=""
 
   local status=125
-  if [ -f "$WORK/output" ]; then cat "$WORK/output"; fi
+  if [ -f "$WORK/output" ]; then
+    cat "$WORK/output"
+    [ -n "$ART" ] && cp "$WORK/output" "$ART/output.txt"
+  fi
   if [ $rc = 124 ] || [ $rc = 137 ]; then
     echo "wavecue-bench: TIMEOUT: the command ran longer than ${TIMEOUT_S} s (including boot) and was killed" >&2
     status=124
@@ -269,8 +338,11 @@ EOF
   else
     boot=NA; run=NA
   fi
+  local total
+  total=$(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.3f",(b-a)/1e9}')
   printf 'wavecue-bench: mode=uml boot_s=%s run_s=%s total_s=%s status=%s\n' "$boot" "$run" \
-    "$(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.3f",(b-a)/1e9}')" "$status" >&2
+    "$total" "$status" >&2
+  write_artifacts uml "$boot" "$run" "$total" "$status"
   exit "$status"
 }
 

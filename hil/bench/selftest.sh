@@ -16,6 +16,15 @@ check() {  # check NAME EXPECTED_STATUS ACTUAL_STATUS [OUTPUT PATTERN]
 }
 export WAVECUE_BENCH_DIR=$(mktemp -d "${TMPDIR:-/tmp}/wavecue-selftest.XXXXXX")
 trap 'rm -rf "$WAVECUE_BENCH_DIR"' EXIT
+# Artifacts (ctest sets WAVECUE_HIL_ARTIFACTS): this script's output in selftest.txt, and the
+# bench's own artifacts (candump -L log, bench.json) of the case with CAN traffic in script/.
+ART=${WAVECUE_HIL_ARTIFACTS:-}
+ART_OPT=()
+if [ -n "$ART" ]; then
+  mkdir -p "$ART"
+  exec > >(tee "$ART/selftest.txt") 2>&1
+  ART_OPT=(--artifacts "$ART/script")
+fi
 
 # Refused before anything boots.
 out=$($B 2>&1); check "no command" 125 $? "$out" "give a BINARY"
@@ -28,7 +37,7 @@ out=$($B /bin/bash -c 'echo "args:[$1][$2]"; exit 7' zero 'a b' "it's" 2>&1)
 check "binary status and exact arguments" 7 $? "$out" "args:\[a b\]\[it's\]"
 
 # One boot: a script with several processes; the interfaces are there and FD-capable.
-out=$($B --sh 'ip -d link show vcan0 | grep -q "mtu 72" || exit 3
+out=$($B "${ART_OPT[@]}" --sh 'ip -d link show vcan0 | grep -q "mtu 72" || exit 3
 ip -d link show vcan1 | grep -q "mtu 72" || exit 4
 ip link show vxcan0 >/dev/null && ip link show vxcan1 >/dev/null || exit 5
 candump -n 1 -L vxcan1 > $WAVECUE_BENCH_DIR/dump & sleep 0.5; cansend vxcan0 5A5#0102; wait
@@ -42,6 +51,11 @@ st=$?
 check "script, interfaces, vxcan pair" 0 $st "$out" "vxcan1 5A5#0102"
 check "native mode (nested in UML): status" 0 $st "$out" "native-status=9"
 if grep -q native-leftover-process <<<"$out"; then echo "FAIL native mode left a process"; fails=$((fails+1)); fi
+if [ -n "$ART" ]; then
+  grep -q "5A5#0102" "$ART/script/candump.log" 2>/dev/null && grep -q '"status": 0' "$ART/script/bench.json" \
+    && echo "ok   artifacts: candump log and bench.json kept" \
+    || { echo "FAIL artifacts: no candump.log with the frame / bench.json in $ART/script"; fails=$((fails+1)); }
+fi
 
 # The kernel ends without writing a status: the bench says so and fails.
 out=$($B --sh 'halt -f' 2>&1); check "kernel ends without status" 125 $? "$out" "without a status"

@@ -2,6 +2,8 @@
 #include "wavecue/drives/bench.hpp"
 
 #include <poll.h>
+#include <sched.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -119,6 +121,7 @@ LegsConfig load_legs_config(const std::string& path) {
   p.soft_limit_margin_m = l.number("soft_limit_margin_m", 0.0, 0.1);
   p.watchdog_ms = l.number("watchdog_ms", 1.0, 1000.0);
   p.step_s = l.number("step_s", 1e-5, 1e-3);
+  p.extrapolate_missed_sync = l.boolean_or("extrapolate_missed_sync", true);
   if (2 * p.soft_limit_margin_m >= p.stroke_m)
     l.fail("soft_limit_margin_m", "leaves no stroke between the software limits");
   const auto init = root.numbers("initial_stroke_m", kLegCount, kLegCount, 0.0, p.stroke_m);
@@ -148,6 +151,7 @@ int run_drives(const DrivesOptions& o) {
     can::Options opt;
     opt.fd = L.buses[b].fd ? can::FdMode::required : can::FdMode::auto_;
     opt.max_batch = 64;
+    opt.clock = can::TimestampClock::monotonic;  // frames carry their kernel receive time
     const std::string name = b < o.ifaces.size() ? o.ifaces[b] : L.buses[b].name;
     socks.push_back(can::CanSocket::open(name, opt));
   }
@@ -159,9 +163,10 @@ int run_drives(const DrivesOptions& o) {
     p.fd = bus.fd;
     p.brs = bus.brs;
     p.initial_stroke_m = o.legs.initial_stroke_m[i];
-    // A stretched cycle (user-mode-linux) stretches the watchdog with it: 20 periods.
+    // A stretched cycle (user-mode-linux) stretches the watchdog with it: watchdog_cycles
+    // periods (default 20).
     if (o.period_override_ns > 0)
-      p.watchdog_ms = std::max(p.watchdog_ms, 20.0 * static_cast<double>(period) / 1e6);  // 1 s at 50 ms
+      p.watchdog_ms = std::max(p.watchdog_ms, o.watchdog_cycles * static_cast<double>(period) / 1e6);
     legs.emplace_back(L.node_ids[i], p);
   }
   int ctl = -1;
@@ -174,6 +179,15 @@ int run_drives(const DrivesOptions& o) {
     if (ctl < 0 || ::bind(ctl, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0)
       throw std::runtime_error("drives: cannot bind control socket " + o.control_path + ": " +
                                std::strerror(errno));
+  }
+  bool rt_ok = false;
+  if (o.rt_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = o.rt_priority;
+    rt_ok = ::sched_setscheduler(0, SCHED_FIFO, &sp) == 0;
+    if (!rt_ok)
+      std::fprintf(stderr, "drives: SCHED_FIFO %d refused (%s): running at normal priority\n",
+                   o.rt_priority, std::strerror(errno));
   }
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
@@ -189,17 +203,28 @@ int run_drives(const DrivesOptions& o) {
   for (auto& s : socks) pfd.push_back(pollfd{s->native_handle(), POLLIN, 0});
   if (ctl >= 0) pfd.push_back(pollfd{ctl, POLLIN, 0});
   time_ns next_tick = t0;
-  // Quiet-bus stepping: every tick_ns, or a quarter cycle if the cycle is stretched (each
-  // wake-up costs system calls, ~0.5 ms of the one CPU inside user-mode-linux).
-  const time_ns tick = std::clamp<time_ns>(period / 4, o.tick_ns, 10 * kNsPerMs);
+  // Quiet-bus stepping: every tick_ns, or every cycle if the cycle is stretched (each wake-up
+  // costs system calls, ~1 ms of the one CPU inside user-mode-linux), and in any case at the
+  // legs' next deadline (watchdog, heartbeat, end of bus-off), to the microsecond (ppoll).
+  const time_ns tick = std::clamp<time_ns>(period, o.tick_ns, 10 * kNsPerMs);
   std::uint64_t loops = 0;
+  time_ns max_gap = 0;
+  // One clock read per wake-up (inside user-mode-linux every clock read is a system call):
+  // the wait is computed from the time read after the previous wake-up.
+  time_ns now = mono_now();
   while (!g_stop) {
-    time_ns now = mono_now();
     if (o.duration_s > 0 && now - t0 > static_cast<time_ns>(o.duration_s * 1e9)) break;
-    const time_ns wait = std::max<time_ns>(0, next_tick - now);
-    ::poll(pfd.data(), pfd.size(), static_cast<int>((wait + kNsPerMs - 1) / kNsPerMs));
+    time_ns wake = next_tick;
+    for (const auto& l : legs) wake = std::min(wake, l.next_deadline());
+    const time_ns wait = std::max<time_ns>(0, wake - now);
+    const timespec ts{static_cast<time_t>(wait / kNsPerS), static_cast<long>(wait % kNsPerS)};
+    ::ppoll(pfd.data(), pfd.size(), &ts, nullptr);
+    const time_ns before = now;
     now = mono_now();
     ++loops;
+    // Longest time between two looks at the bus beyond the planned wait: how late the legs
+    // ran (starved by other processes, or the whole kernel stalled).
+    max_gap = std::max(max_gap, now - before - wait);
     for (std::size_t k = 0; k < schedule.size(); ++k)
       if (!fired[k] && now - t0 >= schedule[k].at) {
         fired[k] = true;
@@ -207,7 +232,8 @@ int run_drives(const DrivesOptions& o) {
                                                                schedule[k].param, schedule[k].duration);
         ++injections;
       }
-    if (ctl >= 0) {
+    // Only the sockets poll() flagged are read (one system call less per idle socket).
+    if (ctl >= 0 && (pfd.back().revents & POLLIN)) {
       char buf[256];
       for (int k = 0; k < 16; ++k) {
         const ssize_t n = ::recv(ctl, buf, sizeof buf - 1, 0);
@@ -224,15 +250,18 @@ int run_drives(const DrivesOptions& o) {
       }
     }
     for (std::size_t b = 0; b < nbus; ++b) {
+      if (!(pfd[b].revents & (POLLIN | POLLERR))) continue;
       for (int round = 0; round < 8; ++round) {
         const int n = socks[b]->receive(rx.data(), static_cast<int>(rx.size()));
         if (n <= 0) break;
         for (int i = 0; i < n; ++i) {
-          // The legs' timers run on this loop's clock (`now`), not on the kernel stamps: one
-          // clock for everything the watchdog compares.
+          // Each frame reaches the legs at its kernel receive time (CLOCK_MONOTONIC, the
+          // loop's clock), in order: a real drive sees a frame when it is on the wire, not when
+          // this process gets the CPU (inside user-mode-linux that can be 100+ ms later).
           const can::Frame& f = rx[static_cast<std::size_t>(i)];
+          const time_ns t = f.rx_time > 0 ? std::min(f.rx_time, now) : now;
           for (std::size_t leg = 0; leg < kLegCount; ++leg)
-            if (L.bus_of_leg[leg] == b) legs[leg].on_frame(f, now);
+            if (L.bus_of_leg[leg] == b) legs[leg].on_frame(f, t);
         }
         if (n < static_cast<int>(rx.size())) break;
       }
@@ -258,6 +287,16 @@ int run_drives(const DrivesOptions& o) {
   j["loops"] = loops;
   j["injections"] = injections;
   j["bad_control_messages"] = bad_control;
+  j["sched_fifo_priority"] = rt_ok ? o.rt_priority : 0;
+  {
+    rusage ru{};
+    ::getrusage(RUSAGE_SELF, &ru);
+    j["cpu_s"] = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                 1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    j["idle_tick_ms"] = static_cast<double>(tick) / 1e6;
+    j["max_loop_gap_ms"] = static_cast<double>(max_gap) / 1e6;
+  }
+  j["extrapolate_missed_sync"] = o.legs.leg.extrapolate_missed_sync;
   for (std::size_t i = 0; i < kLegCount; ++i) {
     const Leg& l = legs[i];
     const auto& c = l.counters();
@@ -278,13 +317,30 @@ int run_drives(const DrivesOptions& o) {
                      {"sdo_aborts", c.sdo_aborts}, {"emcy", c.emcy_sent},
                      {"watchdog_trips", c.watchdog_trips}, {"garbage_sent", c.garbage_sent},
                      {"tx_overflow", c.tx_overflow}};
+    g["stroke_limit_m"] = l.params().stroke_m;
+    g["max_speed_m_s"] = l.params().max_speed_m_s;
+    g["counters"]["end_stop_hits"] = c.end_stop_hits;
     if (ss.trip_ns >= 0) {
-      g["self_stop"] = {{"trip_s", to_seconds(ss.trip_ns - t0)},
-                        {"stroke_at_trip_m", ss.stroke_at_trip_m},
-                        {"velocity_at_trip_m_s", ss.velocity_at_trip_m_s},
-                        {"standstill_after_s", ss.standstill_ns >= 0 ? to_seconds(ss.standstill_ns - ss.trip_ns) : -1.0},
-                        {"travel_after_trip_m", ss.stroke_at_standstill_m - ss.stroke_at_trip_m},
-                        {"max_decel_m_s2", ss.max_decel_m_s2}};
+      const bool still = ss.standstill_ns >= 0;
+      g["self_stop"] = {
+          {"trip_s", to_seconds(ss.trip_ns - t0)},
+          {"emcy", ss.emcy},
+          // Watchdog delay: from the last SYNC / RPDO the drive received to its trip.
+          {"trip_after_last_sync_s", to_seconds(ss.trip_ns - ss.last_sync_ns)},
+          {"trip_after_last_rpdo_s", to_seconds(ss.trip_ns - ss.last_rpdo_ns)},
+          {"stroke_at_last_sync_m", ss.stroke_at_last_sync_m},
+          {"velocity_at_last_sync_m_s", ss.velocity_at_last_sync_m_s},
+          {"max_accel_before_trip_m_s2", ss.max_accel_before_trip_m_s2},
+          {"stroke_at_trip_m", ss.stroke_at_trip_m},
+          {"velocity_at_trip_m_s", ss.velocity_at_trip_m_s},
+          {"standstill_after_s", still ? to_seconds(ss.standstill_ns - ss.trip_ns) : -1.0},
+          {"stroke_at_standstill_m", ss.stroke_at_standstill_m},
+          {"travel_after_trip_m", ss.stroke_at_standstill_m - ss.stroke_at_trip_m},
+          {"stop_distance_m", ss.stroke_at_standstill_m - ss.stroke_at_last_sync_m},
+          {"max_decel_m_s2", ss.max_decel_m_s2},
+          {"min_stroke_m", ss.min_stroke_m},
+          {"max_stroke_m", ss.max_stroke_m},
+          {"end_stop_hit", ss.end_stop_hit}};
     }
     j["legs"].push_back(g);
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace wavecue::drives {
@@ -138,8 +139,17 @@ void Leg::quick_stop_self(std::uint16_t code, time_ns now) noexcept {
   ++c_.watchdog_trips;
   self_stop_ = SelfStop{};
   self_stop_.trip_ns = now;
+  self_stop_.emcy = code;
+  self_stop_.last_sync_ns = last_sync_;
+  self_stop_.last_rpdo_ns = last_rpdo_;
+  self_stop_.stroke_at_last_sync_m = sync_s_;
+  self_stop_.velocity_at_last_sync_m_s = sync_v_;
+  self_stop_.max_accel_before_trip_m_s2 = max_a_since_sync_;
   self_stop_.stroke_at_trip_m = s_;
   self_stop_.velocity_at_trip_m_s = v_;
+  self_stop_.min_stroke_m = std::min(min_s_since_sync_, s_);
+  self_stop_.max_stroke_m = std::max(max_s_since_sync_, s_);
+  self_stop_.end_stop_hit = end_stop_since_sync_;
   send_emcy(code);
 }
 
@@ -223,6 +233,10 @@ void Leg::on_frame(const Frame& f, time_ns now) noexcept {
 void Leg::on_sync(time_ns now) noexcept {
   ++c_.syncs;
   last_sync_ = now;
+  sync_s_ = min_s_since_sync_ = max_s_since_sync_ = s_;
+  sync_v_ = v_;
+  max_a_since_sync_ = 0;
+  end_stop_since_sync_ = false;
   if (nmt_ != NmtState::kOperational) return;
   if ((tpdo_cob_ & 0x80000000u) == 0) {
     Frame f;
@@ -281,9 +295,21 @@ void Leg::on_sync(time_ns now) noexcept {
 void Leg::physics(double dt) noexcept {
   const double period =
       std::max(1e-4, static_cast<double>(ip_units_) * std::pow(10.0, static_cast<double>(ip_exp_)));
-  const double alpha = std::clamp(to_seconds(sim_time_ - seg_start_) / period, 0.0, 1.0);
+  const double elapsed = to_seconds(sim_time_ - seg_start_);
+  const double alpha = std::clamp(elapsed / period, 0.0, 1.0);
+  const double slope = (seg_to_ - seg_from_) / period;
   s_ref_ = seg_from_ + alpha * (seg_to_ - seg_from_);
-  const double v_ff = alpha < 1.0 ? (seg_to_ - seg_from_) / period : 0.0;
+  double v_ff = alpha < 1.0 ? slope : 0.0;
+  if (alpha >= 1.0 && p_.extrapolate_missed_sync && state_ == DriveState::kOperationEnabled &&
+      slope != 0.0) {
+    // Missed SYNC: go on along the last slope (at most max_speed: a late cycle's steeper
+    // segment is not a speed to keep), inside the software limits; the watchdog ends it.
+    const double lo = p_.soft_limit_margin_m, hi = p_.stroke_m - p_.soft_limit_margin_m;
+    const double v_ext = std::clamp(slope, -p_.max_speed_m_s, p_.max_speed_m_s);
+    const double ext = seg_to_ + v_ext * (elapsed - period);
+    s_ref_ = std::clamp(ext, std::min(lo, seg_to_), std::max(hi, seg_to_));
+    v_ff = s_ref_ == ext ? v_ext : 0.0;
+  }
   double a = 0;
   if (jammed_) {
     v_ = 0;
@@ -310,19 +336,32 @@ void Leg::physics(double dt) noexcept {
   v_ += a * dt;
   s_ += v_ * dt;
   a_ = a;
-  if (self_stop_.trip_ns >= 0 && self_stop_.standstill_ns < 0) {
-    self_stop_.max_decel_m_s2 = std::max(self_stop_.max_decel_m_s2, std::abs(a));
-    if (std::abs(v_) < 1e-9) {
-      self_stop_.standstill_ns = sim_time_;
-      self_stop_.stroke_at_standstill_m = s_;
-    }
-  }
+  bool end_stop = false;
   if (s_ < 0.0 || s_ > p_.stroke_m) {
     const double impact = std::abs(v_);
     s_ = std::clamp(s_, 0.0, p_.stroke_m);
     v_ = 0.0;
+    end_stop = true;
+    ++c_.end_stop_hits;
     if (impact > p_.end_stop_fault_speed_m_s && state_ == DriveState::kOperationEnabled)
       enter_fault(kEmcyPositionLimit, sim_time_);
+  }
+  // Once the last segment has run out (the SYNC that should have come did not): what the
+  // leg does because setpoints stopped, not its tracking of the last segment (whose start
+  // carries the SYNC's jitter).
+  if (alpha >= 1.0) max_a_since_sync_ = std::max(max_a_since_sync_, std::abs(a));
+  min_s_since_sync_ = std::min(min_s_since_sync_, s_);
+  max_s_since_sync_ = std::max(max_s_since_sync_, s_);
+  end_stop_since_sync_ = end_stop_since_sync_ || end_stop;
+  if (self_stop_.trip_ns >= 0 && self_stop_.standstill_ns < 0) {
+    self_stop_.max_decel_m_s2 = std::max(self_stop_.max_decel_m_s2, std::abs(a));
+    self_stop_.min_stroke_m = std::min(self_stop_.min_stroke_m, s_);
+    self_stop_.max_stroke_m = std::max(self_stop_.max_stroke_m, s_);
+    self_stop_.end_stop_hit = self_stop_.end_stop_hit || end_stop;
+    if (std::abs(v_) < 1e-9) {
+      self_stop_.standstill_ns = sim_time_;
+      self_stop_.stroke_at_standstill_m = s_;
+    }
   }
 }
 
@@ -335,10 +374,16 @@ void Leg::advance(time_ns now) noexcept {
   // Bounded: at most 20,000 internal steps per call (4 s at 0.2 ms); a longer gap (a stopped
   // process) is treated as standstill for the rest.
   int n = 0;
+  const auto wd = static_cast<time_ns>(p_.watchdog_ms * 1e6);
   while (sim_time_ + step <= now && n < 20000) {
     sim_time_ += step;
     physics(p_.step_s);
     ++n;
+    // The watchdog runs in the drive's own control loop (every internal step), so it trips on
+    // time even when the emulator process wakes late.
+    if (state_ == DriveState::kOperationEnabled &&
+        (sim_time_ - last_sync_ > wd || sim_time_ - last_rpdo_ > wd))
+      quick_stop_self(kEmcySyncLost, sim_time_);
   }
   if (n >= 20000) {
     sim_time_ = now;
@@ -355,7 +400,6 @@ void Leg::advance(time_ns now) noexcept {
     if (!silent_hb_) send(make_heartbeat(node_, nmt_));
   }
   if (state_ == DriveState::kOperationEnabled) {
-    const auto wd = static_cast<time_ns>(p_.watchdog_ms * 1e6);
     if (now - last_sync_ > wd || now - last_rpdo_ > wd) quick_stop_self(kEmcySyncLost, now);
     const std::uint32_t hb_ms = hb_consumer_ & 0xFFFF;
     if (state_ == DriveState::kOperationEnabled && hb_ms > 0 && master_hb_seen_ &&
@@ -376,6 +420,21 @@ void Leg::advance(time_ns now) noexcept {
   }
   if (state_ == DriveState::kFaultReactionActive && std::abs(v_) < 1e-9)
     state_ = DriveState::kFault;
+}
+
+time_ns Leg::next_deadline() const noexcept {
+  time_ns t = std::numeric_limits<time_ns>::max();
+  if (!powered_) return t;
+  if (hb_producer_ms_ > 0) t = std::min(t, last_hb_sent_ + hb_producer_ms_ * kNsPerMs);
+  if (bus_off_) t = std::min(t, bus_off_until_);
+  if (state_ == DriveState::kOperationEnabled) {
+    const auto wd = static_cast<time_ns>(p_.watchdog_ms * 1e6);
+    t = std::min(t, std::min(last_sync_, last_rpdo_) + wd + 1);
+    const std::uint32_t hb_ms = hb_consumer_ & 0xFFFF;
+    if (hb_ms > 0 && master_hb_seen_)
+      t = std::min(t, last_master_hb_ + static_cast<time_ns>(hb_ms) * kNsPerMs + 1);
+  }
+  return t;
 }
 
 std::uint32_t Leg::sdo_write(std::uint16_t index, std::uint8_t sub, std::uint8_t size,

@@ -11,4 +11,7 @@ target_compile_definitions(hil_can_transport PRIVATE
   WAVECUE_CAN_PROBE="$<TARGET_FILE:wavecue_can_probe>")
 add_dependencies(hil_can_transport wavecue_can_probe)
 # The bench's own timeout (boot included) just under ctest's, so the bench reports and cleans up.
-set_tests_properties(hil_can_transport PROPERTIES ENVIRONMENT WAVECUE_BENCH_TIMEOUT=570)
+# Artifacts (the bench's candump -L log of every interface, bench.json, output.txt) in
+# <build>/hil-artifacts/transport/.
+set_tests_properties(hil_can_transport PROPERTIES ENVIRONMENT
+  "WAVECUE_BENCH_TIMEOUT=570;WAVECUE_BENCH_ARTIFACTS=${CMAKE_BINARY_DIR}/hil-artifacts/transport")

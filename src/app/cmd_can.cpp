@@ -105,6 +105,8 @@ void add_can_commands(CLI::App& app) {
     std::string can, config = "config/can/classical_2bus.yaml", legs = "config/can/legs.yaml";
     std::vector<std::string> inject;
     int period_us = 0;
+    double watchdog_cycles = 20;
+    int rt_priority = 0;
     double duration_s = 0;
     std::string summary, control;
   };
@@ -114,6 +116,10 @@ void add_can_commands(CLI::App& app) {
   dr->add_option("--legs", o->legs, "leg model and fault schedule (config/can/legs.yaml)");
   dr->add_option("--inject", o->inject, "T_MS:LEG:KIND[:PARAM[:DURATION_MS]] (repeatable)");
   dr->add_option("--period-us", o->period_us, "the master's actual (stretched) cycle, us");
+  dr->add_option("--watchdog-cycles", o->watchdog_cycles,
+                 "with --period-us: watchdog = max(watchdog_ms, N periods) (default 20)");
+  dr->add_option("--rt-priority", o->rt_priority,
+                 "SCHED_FIFO priority of the legs (0 = normal; above the master's)");
   dr->add_option("--duration-s", o->duration_s, "stop after this long (default: on SIGTERM)");
   dr->add_option("--summary", o->summary, "write the JSON summary here (default stdout)");
   dr->add_option("--control", o->control, "UNIX datagram socket for 'LEG KIND [PARAM [MS]]'");
@@ -130,6 +136,12 @@ void add_can_commands(CLI::App& app) {
     if (o->period_us < 0 || o->period_us > 1'000'000)
       throw config::ConfigError("drives: --period-us must be 0..1000000");
     d.period_override_ns = static_cast<time_ns>(o->period_us) * kNsPerUs;
+    if (o->watchdog_cycles < 1 || o->watchdog_cycles > 1000)
+      throw config::ConfigError("drives: --watchdog-cycles must be 1..1000");
+    if (o->rt_priority < 0 || o->rt_priority > 99)
+      throw config::ConfigError("drives: --rt-priority must be 0..99");
+    d.watchdog_cycles = o->watchdog_cycles;
+    d.rt_priority = o->rt_priority;
     d.duration_s = o->duration_s;
     d.summary_path = o->summary;
     d.control_path = o->control;

@@ -146,3 +146,109 @@ TEST(Leg, JamGivesFollowingError) {
   EXPECT_GT(k, 100 + 100);
   EXPECT_LT(k, 100 + 140);
 }
+
+namespace {
+/// A leg in Operation Enabled (CSP, 1 ms SYNC), stroking out at `v` m/s for 300 ms.
+struct Moving {
+  LegParams p;
+  Leg leg;
+  FrameList<64> out;
+  time_ns t = 0;
+  std::int32_t target = 0;
+  explicit Moving(bool extrapolate, double v) : p(make(extrapolate)), leg(1, p) {
+    leg.power_on(0);
+    leg.on_frame(make_sdo(1, Sdo{SdoType::kDownloadRequest, 0x6060, 0, 1, 8}), t);
+    leg.on_frame(make_nmt(NmtCommand::kStart, 1), t);
+    target = 50'000;  // 50 mm of stroke (home offset 0)
+    for (int k = 0; k < 303; ++k) {
+      const std::uint16_t cw = k == 0 ? kCwShutdown : k == 1 ? kCwSwitchOn : kCwEnableOperation;
+      // Speed ramped up over 100 ms (within the following-error window), then constant.
+      if (k >= 3) target += static_cast<std::int32_t>(std::lround(v * 1e3 * std::min(1.0, (k - 2) / 100.0)));
+      cycle(cw);
+    }
+  }
+  static LegParams make(bool extrapolate) {
+    LegParams p;
+    p.initial_stroke_m = 0.05;
+    p.extrapolate_missed_sync = extrapolate;
+    return p;
+  }
+  void cycle(std::uint16_t cw) {
+    t += kNsPerMs;
+    Frame f;
+    f.id = 0x201;
+    f.len = 6;
+    put_i32(&f.data[0], target);
+    put_u16(&f.data[4], cw);
+    leg.on_frame(f, t);
+    leg.on_frame(make_sync(), t);
+    out.clear();
+    leg.step(t, out);
+  }
+  /// No more SYNC or RPDO (the master died): steps the leg for `ms`.
+  double silence(int ms) {
+    double amax = 0;
+    for (int k = 0; k < ms * 5; ++k) {
+      t += 200 * kNsPerUs;
+      out.clear();
+      leg.step(t, out);
+      amax = std::max(amax, std::abs(leg.acceleration_m_s2()));
+    }
+    return amax;
+  }
+};
+}  // namespace
+
+TEST(Leg, MissedSyncGoesOnAlongTheSlopeThenWatchdogRampsDown) {
+  Moving m(true, 0.35);
+  ASSERT_EQ(m.leg.state(), DriveState::kOperationEnabled);
+  ASSERT_NEAR(m.leg.velocity_m_s(), 0.35, 0.01);
+  const double s_dead = m.leg.stroke_m();
+  const double amax = m.silence(200);
+  EXPECT_EQ(m.leg.state(), DriveState::kQuickStopActive);
+  EXPECT_EQ(m.leg.last_emcy(), kEmcySyncLost);
+  EXPECT_EQ(m.leg.velocity_m_s(), 0.0);
+  const auto& ss = m.leg.self_stop();
+  // Tripped once the 20 ms watchdog ran out, at full speed (no hard stop at the last target).
+  EXPECT_GE(ss.trip_ns - ss.last_sync_ns, 20 * kNsPerMs);
+  EXPECT_LE(ss.trip_ns - ss.last_sync_ns, 21 * kNsPerMs);
+  EXPECT_NEAR(ss.velocity_at_last_sync_m_s, 0.35, 0.01);
+  EXPECT_NEAR(ss.velocity_at_trip_m_s, 0.35, 0.01);
+  EXPECT_LT(ss.max_accel_before_trip_m_s2, 0.5);
+  EXPECT_NEAR(ss.max_decel_m_s2, m.p.quick_stop_decel_m_s2, 1e-9);
+  EXPECT_LE(amax, m.p.quick_stop_decel_m_s2 + 1e-9);
+  // Stop distance: 20 ms at 0.35 m/s + v^2 / (2 a) = 7 + 7.7 mm.
+  const double expect = 0.35 * 0.020 + 0.35 * 0.35 / (2 * m.p.quick_stop_decel_m_s2);
+  EXPECT_NEAR(m.leg.stroke_m() - s_dead, expect, 0.0015);
+  EXPECT_NEAR(ss.stroke_at_standstill_m - ss.stroke_at_last_sync_m, expect, 0.0015);
+  EXPECT_FALSE(ss.end_stop_hit);
+  EXPECT_EQ(m.leg.counters().end_stop_hits, 0u);
+}
+
+TEST(Leg, MissedSyncWithoutExtrapolationHoldsTheLastTarget) {
+  Moving m(false, 0.35);
+  const double amax = m.silence(200);
+  const auto& ss = m.leg.self_stop();
+  EXPECT_EQ(m.leg.state(), DriveState::kQuickStopActive);
+  // The position loop stops the leg at the last target before the watchdog trips: harder
+  // than the quick-stop ramp (what extrapolation avoids).
+  EXPECT_GT(ss.max_accel_before_trip_m_s2, m.p.quick_stop_decel_m_s2);
+  EXPECT_GT(amax, m.p.quick_stop_decel_m_s2);
+  EXPECT_LT(std::abs(ss.velocity_at_trip_m_s), 0.5 * 0.35);  // braked by the position loop
+}
+
+TEST(Leg, ExtrapolationStopsAtTheSoftwareLimit) {
+  Moving m(true, 0.35);
+  // The master dies with the leg 6 mm before the upper software limit: the extrapolated
+  // reference stops at the limit; the end stop (10 mm further) is never touched.
+  for (int k = 0; k < 1000 && m.leg.stroke_m() < m.p.stroke_m - m.p.soft_limit_margin_m - 0.006; ++k) {
+    m.target += 350;  // on at 0.35 m/s
+    m.cycle(kCwEnableOperation);
+  }
+  ASSERT_GT(m.leg.stroke_m(), m.p.stroke_m - m.p.soft_limit_margin_m - 0.006);
+  ASSERT_EQ(m.leg.state(), DriveState::kOperationEnabled);
+  m.silence(200);
+  EXPECT_EQ(m.leg.state(), DriveState::kQuickStopActive);
+  EXPECT_LT(m.leg.stroke_m(), m.p.stroke_m);
+  EXPECT_EQ(m.leg.counters().end_stop_hits, 0u);
+}

@@ -49,6 +49,13 @@ struct DrivesOptions {
   std::string summary_path;            // JSON summary at exit ("" = stdout)
   std::string control_path;            // UNIX datagram control socket ("" = none)
   time_ns tick_ns = kNsPerMs;          // leg stepping when the bus is quiet
+  // With period_override_ns (a stretched cycle): watchdog = max(watchdog_ms, this many
+  // periods). 20 keeps the old behaviour; the HIL tests use fewer (docs/canopen.md).
+  double watchdog_cycles = 20.0;
+  // SCHED_FIFO priority for the legs' loop (0 = leave the scheduling alone). The legs stand
+  // for independent hardware: above the master's priority they are never starved by it on
+  // one CPU (user-mode-linux). Refused by the kernel -> said once on stderr, runs anyway.
+  int rt_priority = 0;
 };
 
 /// Runs until a signal or the duration; returns 0 (throws on open errors).

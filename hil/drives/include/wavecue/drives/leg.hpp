@@ -24,6 +24,12 @@
 //   disabled: the holding brake stops the leg at brake_decel_m_s2.
 // Following error (0x6065 window, 0x6066 time): |s_ref - s| above the window for longer than
 // the time -> fault, statusword bit 13, EMCY 0x8611.
+// Missed SYNC: when the interpolation segment has run out and no new SYNC has come, the
+// reference goes on along the last segment's slope (extrapolate_missed_sync; at most
+// max_speed, bounded by the software limits) —
+// so a late SYNC does not jerk the leg, and a dead controller leaves the leg moving smoothly
+// until the watchdog ramps it down at the quick-stop deceleration (no hard stop at the last
+// target at max_accel). With extrapolation off the leg holds the last target.
 // Watchdog: in Operation Enabled, no SYNC or no RPDO for watchdog_ms, or no master heartbeat
 // for the 0x1016 time -> the drive quick-stops on its own (EMCY 0x8700 / 0x8130) and stays
 // in Quick Stop Active: the legs stop safely when the controller dies.
@@ -61,6 +67,7 @@ struct LegParams {
   double step_s = 0.0002;                // internal integration step
   double following_window_m = 0.005;     // 0x6065 default (the master writes it)
   double following_timeout_ms = 20.0;    // 0x6066 default
+  bool extrapolate_missed_sync = true;   // see "Missed SYNC" above
   bool fd = false;                       // TPDO as CAN FD frame (bus is FD)
   bool brs = false;
 };
@@ -86,6 +93,7 @@ struct LegCounters {
   std::uint64_t watchdog_trips = 0;
   std::uint64_t garbage_sent = 0;
   std::uint64_t tx_overflow = 0;
+  std::uint64_t end_stop_hits = 0;  // the actuator touched an end stop (any speed)
 };
 
 class Leg {
@@ -103,6 +111,11 @@ class Leg {
     flush(out.frames.data(), out.count, N);
   }
   void inject(Injection what, time_ns now, double param = 0.0, time_ns duration = 0) noexcept;
+  /// The earliest time at which step() has something time-driven to do (a heartbeat to send,
+  /// a watchdog or heartbeat-consumer deadline, the end of a bus-off); a large value if none.
+  /// Lets the process loop sleep until then instead of polling (each wake-up costs system
+  /// calls, ~1 ms of the one CPU inside user-mode-linux).
+  time_ns next_deadline() const noexcept;
 
   // Observation (tests, the platform model, summaries).
   std::uint8_t node() const noexcept { return node_; }
@@ -125,10 +138,18 @@ class Leg {
   /// "controller killed" tests. Times are -1 until it happened.
   struct SelfStop {
     time_ns trip_ns = -1;        // when the watchdog tripped
+    std::uint16_t emcy = 0;      // the EMCY code it sent
+    time_ns last_sync_ns = -1;   // the last SYNC / RPDO before the trip
+    time_ns last_rpdo_ns = -1;
+    double stroke_at_last_sync_m = 0, velocity_at_last_sync_m_s = 0;
+    double max_accel_before_trip_m_s2 = 0;  // largest |a| from the end of the last
+                                            // interpolation segment (a SYNC missed) to the trip
     double stroke_at_trip_m = 0, velocity_at_trip_m_s = 0;
     time_ns standstill_ns = -1;  // when the leg stood still afterwards
     double stroke_at_standstill_m = 0;
     double max_decel_m_s2 = 0;   // largest |a| between trip and standstill
+    double min_stroke_m = 0, max_stroke_m = 0;  // stroke range from the last SYNC to standstill
+    bool end_stop_hit = false;   // an end stop was touched from the last SYNC to standstill
   };
   const SelfStop& self_stop() const noexcept { return self_stop_; }
 
@@ -180,6 +201,10 @@ class Leg {
   std::int32_t pending_target_ = 0;
   std::uint16_t pending_cw_ = 0;
   time_ns last_sync_ = 0, last_rpdo_ = 0;
+  // Since the last SYNC (for SelfStop).
+  double sync_s_ = 0, sync_v_ = 0, max_a_since_sync_ = 0;
+  double min_s_since_sync_ = 0, max_s_since_sync_ = 0;
+  bool end_stop_since_sync_ = false;
   bool following_error_ = false;
   time_ns following_since_ = -1;
   std::uint16_t last_emcy_ = 0;
