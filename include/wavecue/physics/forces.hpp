@@ -100,8 +100,8 @@ struct ForceBreakdown {
   double submerged_volume_m3 = 0.0;
   double helix_submerged = 0.0;     // fraction of the helix cube under water
   int shadowed_faces = 0;           // faces with wind zeroed by an obstacle
-  int sea_patch_outside = 0;        // cubes outside the sea patch (clamped to its edge); 0 when direct
-  bool sea_from_patch = false;      // this evaluation sampled the sea on the SeaPatch
+  int sea_patch_outside = 0;        // cubes (or columns, with SeaLattice) outside the grid, clamped to its edge; 0 when direct
+  bool sea_from_patch = false;      // this evaluation took the sea from a grid (SeaLattice or SeaPatch)
 };
 
 /// What the integrator carries: CoM-based rigid state plus the engine speed.
