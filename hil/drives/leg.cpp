@@ -305,8 +305,15 @@ void Leg::physics(double dt) noexcept {
     // Missed SYNC: go on along the last slope (at most max_speed: a late cycle's steeper
     // segment is not a speed to keep), inside the software limits; the watchdog ends it.
     const double lo = p_.soft_limit_margin_m, hi = p_.stroke_m - p_.soft_limit_margin_m;
-    const double v_ext = std::clamp(slope, -p_.max_speed_m_s, p_.max_speed_m_s);
-    const double ext = seg_to_ + v_ext * (elapsed - period);
+    // The reference speed ramps down at the quick-stop deceleration meanwhile: a SYNC that
+    // is merely late costs a little speed; setpoints that stop bring the leg to rest within
+    // v^2 / (2 a_qs) of the last one, and a master whose setpoints did not advance during a
+    // long gap (cycle-counted time) finds the leg at most that far ahead.
+    const double v0 = std::clamp(slope, -p_.max_speed_m_s, p_.max_speed_m_s);
+    const double tau = elapsed - period, a_qs = p_.quick_stop_decel_m_s2;
+    const double t_stop = std::abs(v0) / a_qs, tt = std::min(tau, t_stop);
+    const double v_ext = std::copysign(std::max(0.0, std::abs(v0) - a_qs * tau), v0);
+    const double ext = seg_to_ + v0 * tt - std::copysign(0.5 * a_qs * tt * tt, v0);
     s_ref_ = std::clamp(ext, std::min(lo, seg_to_), std::max(hi, seg_to_));
     v_ff = s_ref_ == ext ? v_ext : 0.0;
   }

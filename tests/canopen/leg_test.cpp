@@ -209,18 +209,19 @@ TEST(Leg, MissedSyncGoesOnAlongTheSlopeThenWatchdogRampsDown) {
   EXPECT_EQ(m.leg.last_emcy(), kEmcySyncLost);
   EXPECT_EQ(m.leg.velocity_m_s(), 0.0);
   const auto& ss = m.leg.self_stop();
-  // Tripped once the 20 ms watchdog ran out, at full speed (no hard stop at the last target).
+  // Tripped once the 20 ms watchdog ran out; meanwhile the reference ramped down at the
+  // quick-stop deceleration (no hard stop at the last target).
   EXPECT_GE(ss.trip_ns - ss.last_sync_ns, 20 * kNsPerMs);
   EXPECT_LE(ss.trip_ns - ss.last_sync_ns, 21 * kNsPerMs);
   EXPECT_NEAR(ss.velocity_at_last_sync_m_s, 0.35, 0.01);
-  EXPECT_NEAR(ss.velocity_at_trip_m_s, 0.35, 0.01);
-  EXPECT_LT(ss.max_accel_before_trip_m_s2, 0.5);
-  EXPECT_NEAR(ss.max_decel_m_s2, m.p.quick_stop_decel_m_s2, 1e-9);
-  EXPECT_LE(amax, m.p.quick_stop_decel_m_s2 + 1e-9);
-  // Stop distance: 20 ms at 0.35 m/s + v^2 / (2 a) = 7 + 7.7 mm.
-  const double expect = 0.35 * 0.020 + 0.35 * 0.35 / (2 * m.p.quick_stop_decel_m_s2);
-  EXPECT_NEAR(m.leg.stroke_m() - s_dead, expect, 0.0015);
-  EXPECT_NEAR(ss.stroke_at_standstill_m - ss.stroke_at_last_sync_m, expect, 0.0015);
+  EXPECT_LT(std::abs(ss.velocity_at_trip_m_s), 0.35 - 0.5 * 0.010 * m.p.quick_stop_decel_m_s2);
+  EXPECT_LE(ss.max_accel_before_trip_m_s2, m.p.quick_stop_decel_m_s2 + 1.0);  // the loop tracking the ramp
+  EXPECT_GT(ss.max_accel_before_trip_m_s2, 0.8 * m.p.quick_stop_decel_m_s2);
+  EXPECT_LE(amax, m.p.quick_stop_decel_m_s2 + 1.0);
+  // Stop distance: one period on the last segment, then v^2 / (2 a) (+ the loop's lag).
+  const double expect = 0.35 * 0.001 + 0.35 * 0.35 / (2 * m.p.quick_stop_decel_m_s2);
+  EXPECT_NEAR(m.leg.stroke_m() - s_dead, expect, 0.004);
+  EXPECT_NEAR(ss.stroke_at_standstill_m - ss.stroke_at_last_sync_m, expect, 0.004);
   EXPECT_FALSE(ss.end_stop_hit);
   EXPECT_EQ(m.leg.counters().end_stop_hits, 0u);
 }

@@ -25,8 +25,8 @@
 // Following error (0x6065 window, 0x6066 time): |s_ref - s| above the window for longer than
 // the time -> fault, statusword bit 13, EMCY 0x8611.
 // Missed SYNC: when the interpolation segment has run out and no new SYNC has come, the
-// reference goes on along the last segment's slope (extrapolate_missed_sync; at most
-// max_speed, bounded by the software limits) —
+// reference goes on from the last segment's slope, ramping down at the quick-stop
+// deceleration (extrapolate_missed_sync; at most max_speed, inside the software limits) —
 // so a late SYNC does not jerk the leg, and a dead controller leaves the leg moving smoothly
 // until the watchdog ramps it down at the quick-stop deceleration (no hard stop at the last
 // target at max_accel). With extrapolation off the leg holds the last target.
