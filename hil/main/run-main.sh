@@ -27,13 +27,35 @@ mkdir -p "$OUT"
 rm -f "$OUT"/run.rec "$OUT"/run.csv "$OUT"/candump.log "$OUT"/*.json "$OUT"/*.png "$OUT"/*.txt
 trap 'rm -f "$OUT/canlog.ready"' EXIT
 
+# The bench's tolerances, derived from the product files (never copies that could drift):
+# inside UML the cycle is stretched to 10 ms and the whole kernel stalls for up to ~240 ms when
+# the host is loaded (measured), so the ms timeouts of the 1 kHz rig and the overrun budget
+# would trip on those stalls, not on faults. Only the keys below change; natively the main job
+# runs the product files unchanged.
+derive() {  # derive SRC DST KEY=VALUE... : each KEY must occur exactly once in SRC
+  local src=$1 dst=$2 kv k v n; shift 2
+  cp "$src" "$dst"
+  for kv in "$@"; do
+    k=${kv%%=*}; v=${kv#*=}
+    n=$(grep -cE "^[[:space:]]*$k:" "$dst")
+    [ "$n" = 1 ] || { echo "run-main: $src: key '$k' found $n times, expected once" >&2; exit 1; }
+    sed -i -E "s|^([[:space:]]*$k:)[^#]*(#.*)?\$|\1 $v   # bench; product: $src|" "$dst"
+  done
+}
+BENCH=$OUT/bench; mkdir -p "$BENCH"
+derive config/can/fd_1m5m.yaml "$BENCH/fd_1m5m_bench.yaml" name=fd_1m5m_bench \
+  tpdo_lost_cycles=10 heartbeat_consumer_ms=1000 drive_master_timeout_ms=1000 sdo_timeout_ms=500
+derive config/safety/default.yaml "$BENCH/safety_bench.yaml" overrun_max=300
+derive config/rt/main.yaml "$BENCH/main_bench.yaml" safety="$BENCH/safety_bench.yaml" \
+  can_layout="$BENCH/fd_1m5m_bench.yaml"
+
 # Runs inside the bench (vcan0 exists there).
 INNER=$(cat <<SCRIPT
 set -u
 cd "$ROOT"
 period=1000; rt_cfg=config/rt/main.yaml; layout=config/can/fd_1m5m.yaml
 if grep -qi 'user mode linux\|^model name.*UML' /proc/cpuinfo 2>/dev/null; then
-  period=$UML_PERIOD_US; rt_cfg=hil/main/main_bench.yaml; layout=hil/main/fd_1m5m_bench.yaml
+  period=$UML_PERIOD_US; rt_cfg=$BENCH/main_bench.yaml; layout=$BENCH/fd_1m5m_bench.yaml
 fi
 wall_s=\$(( $SIM_S * period / 1000 ))
 echo "run-main: cycle period \$period us (\$( [ \$period = 1000 ] && echo native 1 kHz || echo 'stretched: user-mode-linux' )), $SIM_S s of sim = \$wall_s s wall; \$rt_cfg, layout \$layout" | tee "$OUT/mode.txt"
