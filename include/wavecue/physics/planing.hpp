@@ -27,6 +27,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -70,6 +71,7 @@ struct PlaningParams {
   double lateral_added_mass_coefficient = 1.0;  // k_y
   double strip_length_m = 0.1;                  // a
   double relief_length_m = 0.0;                 // k_r B C_V this step (0: no relief)
+  double beam_m = 0.0;                          // B of the relief length (the bottom's span)
 };
 
 /// The rigid body's motion this evaluation, in B (about / of the CoM).
@@ -103,10 +105,16 @@ struct StripWetting {
 };
 StripWetting strip_wetting(double zeta_aft, double zeta_fwd, double strip_length_m) noexcept;
 
-/// Forces of one strip. zeta: keel immersion (m); u_water_B: water velocity at the keel (B).
-/// wet_fraction / wet_dx_m: the wetted part of the strip (strip_wetting; 1 and 0: all of it).
+/// Forces of one strip. zeta: keel immersion (m) over its wetted part; u_water_B: water
+/// velocity at the keel (B). wet_fraction / wet_dx_m: the keel's wetted part of the strip
+/// (strip_wetting; 1 and 0: all of it). zeta_aft_m / zeta_fwd_m: the keel's immersion at the
+/// strip's aft and forward edges (negative: dry; NaN: zeta over the whole strip). A panel heeled
+/// past its deadrise is wetted from its chine, whose immersion follows from these even when
+/// the keel is dry.
 void add_strip_forces(const Strip& s, const PlaningParams& p, const PlaningKinematics& k,
                       double zeta, const Eigen::Vector3d& u_water_B, PlaningSums& out,
-                      double wet_fraction = 1.0, double wet_dx_m = 0.0) noexcept;
+                      double wet_fraction = 1.0, double wet_dx_m = 0.0,
+                      double zeta_aft_m = std::numeric_limits<double>::quiet_NaN(),
+                      double zeta_fwd_m = std::numeric_limits<double>::quiet_NaN()) noexcept;
 
 }  // namespace wavecue::physics

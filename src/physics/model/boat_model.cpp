@@ -750,6 +750,7 @@ void stage_planing(ForceWorkspace& w, const BoatConfig& cfg, Eval& e) noexcept {
     const double B = std::max(w.chine_beam, a);
     const double cv = speed / std::sqrt(P.gravity_m_s2 * B);
     pp.relief_length_m = P.transom_relief * B * cv;
+    pp.beam_m = B;
     e.relief_length = pp.relief_length_m;
     PlaningKinematics k;
     k.R_WB = e.R;
@@ -770,9 +771,10 @@ void stage_planing(ForceWorkspace& w, const BoatConfig& cfg, Eval& e) noexcept {
       const double dx = w.planing.strips[hi].x_B - w.planing.strips[lo].x_B;
       const double g = dx > 0.0 ? (w.strip_zeta[hi] - w.strip_zeta[lo]) / dx : 0.0;
       const double z = w.strip_zeta[i];
-      const StripWetting wet = strip_wetting(z - 0.5 * a * g, z + 0.5 * a * g, a);
+      const double za = z - 0.5 * a * g, zf = z + 0.5 * a * g;
+      const StripWetting wet = strip_wetting(za, zf, a);
       add_strip_forces(s, pp, k, wet.zeta_m, water_B(w, w.strip_ref[i], e), e.planing,
-                       wet.fraction, wet.dx_m);
+                       wet.fraction, wet.dx_m, za, zf);
     }
   }
   // ITTC-57 at the Reynolds number of the wetted length (the hull's length if no strip is wet

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 
@@ -241,16 +242,16 @@ StripWetting strip_wetting(double za, double zf, double a) noexcept {
 
 void add_strip_forces(const Strip& s, const PlaningParams& p, const PlaningKinematics& k,
                       double zeta, const Eigen::Vector3d& uw, PlaningSums& out,
-                      double wet_fraction, double wet_dx) noexcept {
-  if (!(zeta > 0.0) || !(wet_fraction > 0.0)) return;  // also catches NaN
+                      double wet_fraction, double wet_dx, double zeta_aft,
+                      double zeta_fwd) noexcept {
+  if (!std::isfinite(zeta)) return;
+  if (!std::isfinite(zeta_aft) || !std::isfinite(zeta_fwd)) zeta_aft = zeta_fwd = zeta;
+  const bool keel_wet = zeta > 0.0 && wet_fraction > 0.0;
   const Eigen::Matrix3d& R = k.R_WB;
-  const double a = p.strip_length_m * wet_fraction;  // the wetted part of the strip
-  const double x_s = s.x_B + wet_dx;
-  const double relief =
-      p.relief_length_m > 0.0 ? relief_of((s.d_transom + wet_dx) / p.relief_length_m) : 1.0;
-  const double w = relief * a;
-  out.wet_x_min = std::min(out.wet_x_min, x_s - 0.5 * a);
-  out.wet_x_max = std::max(out.wet_x_max, x_s + 0.5 * a);
+  const double a_strip = p.strip_length_m;
+  auto relief_at = [&](double dx) {
+    return p.relief_length_m > 0.0 ? relief_of((s.d_transom + dx) / p.relief_length_m) : 1.0;
+  };
   auto add = [&](const Eigen::Vector3d& r, const Eigen::Vector3d& F) {
     out.F_B += F;
     out.M_B += r.cross(F);
@@ -266,7 +267,9 @@ void add_strip_forces(const Strip& s, const PlaningParams& p, const PlaningKinem
   };
   const Eigen::Vector3d& v = k.v_C_B;
   const Eigen::Vector3d& om = k.w_B;
-  // Bottom panels, side by side.
+  // Bottom panels, side by side. A panel is wetted from its lowest edge: the keel while the
+  // panel rises outward as seen from the water, the chine once the hull is heeled past the
+  // panel's deadrise (the keel may then be dry while the low panel still planes).
   for (int si = 0; si < 2; ++si) {
     const double sg = si == 0 ? 1.0 : -1.0;
     const double tb = s.tan_b[si];
@@ -275,13 +278,34 @@ void add_strip_forces(const Strip& s, const PlaningParams& p, const PlaningKinem
     const Eigen::Vector3d t_B(0.0, sg * cb, -sb);
     const double rise = -(R * t_B).z();
     const double hor = std::sqrt(std::max(1.0 - rise * rise, 1e-6));
-    const double tbw = std::max(rise / hor, kMinTanB);
-    const double c_free = 0.5 * kPi * zeta / tbw;
+    const bool from_chine = rise < 0.0;
+    double a = 0.0, x_s = 0.0, z = 0.0;
+    if (!from_chine) {
+      if (!keel_wet) continue;
+      a = a_strip * wet_fraction;
+      x_s = s.x_B + wet_dx;
+      z = zeta;
+    } else {
+      // The chine is the panel's lowest edge: its immersion along the strip.
+      const double drop = -rise * s.b_c[si] / cb;
+      const StripWetting cw = strip_wetting(zeta_aft + drop, zeta_fwd + drop, a_strip);
+      if (!(cw.fraction > 0.0)) continue;
+      a = a_strip * cw.fraction;
+      x_s = s.x_B + cw.dx_m;
+      z = cw.zeta_m;
+    }
+    const double w = relief_at(x_s - s.x_B) * a;
+    out.wet_x_min = std::min(out.wet_x_min, x_s - 0.5 * a);
+    out.wet_x_max = std::max(out.wet_x_max, x_s + 0.5 * a);
+    const double tbw = std::max(std::fabs(rise) / hor, kMinTanB);
+    const double c_free = 0.5 * kPi * z / tbw;
     const bool chine = c_free >= s.b_c[si];
     const double c = chine ? s.b_c[si] : c_free;
     const double m = p.added_mass_coefficient * p.rho * 0.25 * kPi * c * c;
     const double dm = chine ? 0.0 : p.added_mass_coefficient * p.rho * 0.5 * kPi * c * 0.5 * kPi / tbw;
-    const double ycp = 2.0 / kPi * c;
+    // Centre of pressure 2/pi c from the wetted edge (the keel, or the chine of a panel wetted
+    // from the chine inward); a panel wetted to its chine keeps it 2/pi b_c off the keel.
+    const double ycp = (from_chine && !chine) ? s.b_c[si] - 2.0 / kPi * c : 2.0 / kPi * c;
     const Eigen::Vector3d r = Eigen::Vector3d(x_s, sg * ycp, s.k_B - ycp * tb) - k.p_BCm;
     const Eigen::Vector3d n = Eigen::Vector3d(-s.slope, sg * tb, 1.0).normalized();
     const Eigen::Vector3d vp = v + om.cross(r) - uw;
@@ -293,7 +317,15 @@ void add_strip_forces(const Strip& s, const PlaningParams& p, const PlaningKinem
     out.wetted_bottom_m2 += a * c / cb;
     out.wetted_plan_m2 += a * c;
   }
-  // Lateral: the strip as a vertical plate of depth zeta.
+  if (!keel_wet) return;
+  const double a = a_strip * wet_fraction;  // the keel's wetted part of the strip
+  const double x_s = s.x_B + wet_dx;
+  // Lateral: the strip as a vertical plate of depth zeta (span 2 zeta with its mirror image).
+  // Its pressure falls off near the transom over a length set by its own span, as the bottom's
+  // does over one set by the beam: k_r C_V 2 zeta (PlaningParams::relief_length_per_span_m).
+  const double ly = p.relief_length_m > 0.0 && p.beam_m > 0.0
+                        ? p.relief_length_m * 2.0 * zeta / p.beam_m : 0.0;
+  const double w = (ly > 0.0 ? relief_of((s.d_transom + wet_dx) / ly) : 1.0) * a;
   const double ky = p.lateral_added_mass_coefficient * p.rho * 0.5 * kPi;
   const double my = ky * zeta * zeta, dmy = 2.0 * ky * zeta;
   const Eigen::Vector3d rk = Eigen::Vector3d(x_s, 0.0, s.k_B) - k.p_BCm;
