@@ -44,7 +44,10 @@
 //                 slender-body side force from drift and yaw (its distribution holds the
 //                 Munk moment). relief(x) = tanh(d / (k_r B C_V)), d the distance from the
 //                 transom, B the chine beam, C_V = U / sqrt(g B): the pressure falls to the
-//                 atmosphere at the transom over a length that grows with speed.
+//                 atmosphere at the transom over a length that grows with speed; the lateral
+//                 plate's over k_r C_V 2z, its own span. A side heeled past its deadrise (b_W
+//                 < 0: the panel descends outward) is wetted from its chine, the same law with
+//                 the chine's immersion and the chine as the apex, so it planes with the keel dry.
 //   wave-making   the displacement hull's wave resistance (the cubes do not disturb the sea):
 //                 R_w = c_w rho g V_sub exp(-ln^2(F_V / F_p) / (2 s^2)), F_V = U / sqrt(g
 //                 (m/rho)^(1/3)) on the static displaced volume, V_sub the submerged volume of

@@ -145,11 +145,12 @@ TEST(Maneuvers, Turn15EntryIsAStablePlane) {
 }
 
 // A full-lock turn entered on the plane (the helm put hard over at once; the outboard follows
-// at its steering rate): the boat banks into the turn and does not roll over. Entered at 25 kn
-// it stays under 30 deg of roll; at 35 kn it banks inward first, then heels outward as its
-// stern slides out (the hull carries the turn on its face drag once the strips' keel leaves
-// the water, docs/physics.md "Full-lock turns at speed"): bounded here at the roll-over, not at
-// a real RIB's heel. The speed loss is printed (not in a real RIB's 20-40 %: same section).
+// at its steering rate): the boat banks into the turn, stays under 30 deg of roll and never
+// heels outward, at 25 kn and at 35 kn (a real RIB banks inward or at worst skids). Before a
+// panel heeled past its deadrise was wetted from its chine and the keel's lateral plate was
+// relieved over its own span, the 35 kn turn heeled 57.5 deg outward (docs/physics.md
+// "Full-lock turns at speed"). The speed loss is printed (not in a real RIB's 20-40 %: same
+// section).
 struct LockTurn {
   double min_roll_deg = 0, max_roll_deg = 0, roll_half_s_deg = 0, max_yaw_rate = 0, loss_pct = 0;
 };
@@ -204,11 +205,11 @@ TEST(Maneuvers, FullLockTurnAt25KnotsBanksInwardUnder30Degrees) {
   EXPECT_LT(r.max_roll_deg, 30.0);
 }
 
-TEST(Maneuvers, FullLockTurnAt35KnotsBanksInwardAndDoesNotRollOver) {
+TEST(Maneuvers, FullLockTurnAt35KnotsBanksInwardAndNeverHeelsOutward) {
   const LockTurn r = full_lock_turn(35.0);
   EXPECT_GT(r.roll_half_s_deg, 5.0) << "banks into the turn";
-  EXPECT_GT(r.min_roll_deg, -90.0) << "rolled over";
-  EXPECT_LT(r.max_roll_deg, 90.0) << "rolled over";
+  EXPECT_GT(r.min_roll_deg, -10.0) << "heels outward";
+  EXPECT_LT(r.max_roll_deg, 30.0);
 }
 
 // The speed autopilot holds 20 kn (was 18.9 kn while the engine was bistable at mid throttle).

@@ -12,7 +12,8 @@
 // until it has turned 360 deg. Printed: the speed loss as turn-15 measures it (mean speed after
 // the first 90 deg over the entry speed), the time of the 360 deg; with --trace, every 0.5 s of
 // the first 10 s (--fine: every 0.05 s), speed, CoM drift, yaw rate, roll, the forces along
-// the CoM's velocity, the leg's ventilation and the yaw moments about the CoM by kind.
+// the CoM's velocity, the leg's ventilation, the yaw and roll moments about the CoM by kind and
+// the strips' lift.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
