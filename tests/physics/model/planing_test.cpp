@@ -243,6 +243,49 @@ TEST(PlaningStrip, VerticalDropIsWagnersMomentumRate) {
   EXPECT_NEAR(up.F_B.z(), 0.0, 1e-9);
 }
 
+// A strip heeled past its deadrise (starboard down by 30 deg on a 20 deg V) with its keel out of
+// the water: the starboard panel descends outward as seen from the water and is wetted from its
+// chine, by the same Wagner law with the chine as the apex (its immersion: the keel's plus the
+// panel's drop to the chine; its angle to the water 10 deg), so it still lifts and takes side
+// force; the port panel and the keel's plate carry nothing. With the chine dry too: nothing.
+TEST(PlaningStrip, HeeledPastItsDeadriseTheLowPanelPlanesWithTheKeelDry) {
+  Strip s;
+  const double b = 20.0 * kPi / 180.0, tb = std::tan(b), phi = 30.0 * kPi / 180.0;
+  s.tan_b = {tb, tb};
+  s.b_c = {1.0, 1.0};
+  PlaningParams p;
+  p.strip_length_m = 0.2;
+  PlaningKinematics k;
+  k.R_WB = Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()).toRotationMatrix();  // starboard down
+  k.v_C_B = k.R_WB.transpose() * Eigen::Vector3d(0.0, 0.0, 1.0);  // sinking at 1 m/s (W)
+  const double zeta = -0.15;  // keel 0.15 m above the surface
+  const double drop = std::sin(phi - b) * s.b_c[0] / std::cos(b);
+  const double zc = zeta + drop;  // chine immersion, 0.035 m
+  ASSERT_GT(zc, 0.0);
+  PlaningSums out;
+  add_strip_forces(s, p, k, 0.0, Eigen::Vector3d::Zero(), out, 0.0, 0.0, zeta, zeta);
+  const double tbw = std::tan(phi - b);
+  const double c = 0.5 * kPi * zc / tbw;
+  ASSERT_LT(c, s.b_c[0]);
+  const double dm = p.added_mass_coefficient * p.rho * 0.5 * kPi * c * 0.5 * kPi / tbw;
+  const double vn = std::cos(phi - b);  // the panel's normal velocity
+  const double f = p.strip_length_m * dm * vn * vn;
+  EXPECT_NEAR(out.F_B.norm(), f, 1e-9 * f);
+  EXPECT_NEAR(out.lift_up_N, f * std::cos(phi - b), 1e-9 * f) << "lifts the hull";
+  EXPECT_LT(out.F_B.y(), -0.1 * f) << "the panel's normal force has its side part";
+  EXPECT_NEAR(out.wetted_plan_m2, p.strip_length_m * c, 1e-12);
+  // Centre 2/pi c in from the starboard chine.
+  const double ycp = s.b_c[0] - 2.0 / kPi * c;
+  const Eigen::Vector3d r(0.0, ycp, -ycp * tb);
+  EXPECT_NEAR((out.M_B - r.cross(out.F_B)).norm(), 0.0, 1e-9 * f);
+  // The chine out of the water too: nothing.
+  PlaningSums dry;
+  add_strip_forces(s, p, k, 0.0, Eigen::Vector3d::Zero(), dry, 0.0, 0.0, -drop - 0.01,
+                   -drop - 0.01);
+  EXPECT_EQ(dry.F_B.norm(), 0.0);
+  EXPECT_EQ(dry.M_A.norm(), 0.0);
+}
+
 // A strip whose keel crosses the surface inside it: only the part on the wet side of the crossing
 // counts (length share, centre, mean immersion of a linear keel), so the wetted length moves
 // continuously; wholly wet or dry strips are unchanged.
