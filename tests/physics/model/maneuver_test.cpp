@@ -203,6 +203,12 @@ TEST(Maneuvers, FullLockTurnAt25KnotsBanksInwardUnder30Degrees) {
   EXPECT_GT(r.roll_half_s_deg, 5.0) << "banks into the turn";
   EXPECT_GT(r.min_roll_deg, -5.0) << "never heels outward";
   EXPECT_LT(r.max_roll_deg, 30.0);
+  // Speed loss as a boat test reads it (mean speed over ground from 90 to 360 deg over the
+  // approach speed, the throttle left at the approach's): 62.8 % (2026-12-24 00:38 UTC), not in
+  // a real RIB's 20-40 % (docs/physics.md "Why the turn loses 59 %"); the upper bound is the
+  // model's figure plus a margin against a regression, not the real band.
+  EXPECT_GT(r.loss_pct, 20.0);
+  EXPECT_LT(r.loss_pct, 66.0);
 }
 
 TEST(Maneuvers, FullLockTurnAt35KnotsBanksInwardAndNeverHeelsOutward) {
