@@ -81,9 +81,9 @@ class SteadyRun {
 // planing (0.5, ~24 kn); the hull's side force (strips, cross-flow face drag, friction) opposes
 // the drift too. Where it acts is printed and bounded to the hull (from the CoM, + forward). In
 // front of the hump the lift from drift acts ahead of the CoM (asserted: the bow is still deep
-// in the water there). Measured 2026-12-23 (docs/physics.md "Manoeuvring forces of the hull"):
-// -203 N/deg at 6.3 kn, 0.67 m ahead of the CoM; -1,092 N/deg at 24.0 kn, 0.22 m aft: on the
-// plane not ahead of the CoM (not asserted).
+// in the water there). Measured 2026-12-24 00:37 UTC (docs/physics.md "Manoeuvring forces of
+// the hull"): -209 N/deg at 6.3 kn, 0.59 m ahead of the CoM; -1,237 N/deg at 24.0 kn, 0.33 m
+// aft: on the plane not ahead of the CoM (not asserted).
 TEST(Drift, SideForceIsLinearInSmallDriftAndOpposesIt) {
   for (double throttle : {0.3, 0.5}) {
     SteadyRun run(brio_config(), throttle);
@@ -124,8 +124,8 @@ TEST(Drift, SideForceIsLinearInSmallDriftAndOpposesIt) {
 // The strips' force law and their added-mass matrix are separate code; the part of N not
 // explained by the lift at the transom, N - x_T Y, must be the destabilising Munk moment, at
 // least -U v m_22 and not more than 3x it. It is more than the plate's value (measured
-// 2026-12-23: 1.51x with the transom relief off (8.4 kn: without the relief the boat stays in
-// front of the hump at throttle 0.5), 2.75x with it on (24.0 kn), docs/physics.md
+// 2026-12-24 00:37 UTC: 1.52x with the transom relief off (8.4 kn: without the relief the boat
+// stays in front of the hump at throttle 0.5), 2.28x with it on (24.0 kn), docs/physics.md
 // "Manoeuvring forces of the hull"): the bottom panels of the V add a side force of their own where the drift
 // raises the normal velocity of one side, and the relieved strips near the transom shed less.
 TEST(Drift, MunkMomentIsTheSwayAddedMassTimesUv) {
