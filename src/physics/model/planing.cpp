@@ -322,7 +322,7 @@ void add_strip_forces(const Strip& s, const PlaningParams& p, const PlaningKinem
   const double x_s = s.x_B + wet_dx;
   // Lateral: the strip as a vertical plate of depth zeta (span 2 zeta with its mirror image).
   // Its pressure falls off near the transom over a length set by its own span, as the bottom's
-  // does over one set by the beam: k_r C_V 2 zeta (PlaningParams::relief_length_per_span_m).
+  // does over one set by the beam: k_r C_V 2 zeta = relief_length_m x 2 zeta / beam_m.
   const double ly = p.relief_length_m > 0.0 && p.beam_m > 0.0
                         ? p.relief_length_m * 2.0 * zeta / p.beam_m : 0.0;
   const double w = (ly > 0.0 ? relief_of((s.d_transom + wet_dx) / ly) : 1.0) * a;
