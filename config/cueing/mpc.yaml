@@ -58,8 +58,9 @@ mpc:
   limits:                      # inside config/safety/default.yaml (tests compare the files)
     position_m: [0.06, 0.06, 0.06]       # Table 1: 0.085 (with the angles below the legs' combined stroke
                                          #   holds: the safety layer shaped 0 steps of the manoeuvres)
-    position_deg: [8.0, 8.0, 10.0]       # Table 1: 25, 25, 30 (docs/cueing.md: 24, 24, 29 had the layer
-                                         #   shape 25,524 steps of the turn)
+    position_deg: [5.0, 8.0, 10.0]       # Table 1: 25, 25, 30 (docs/cueing.md: 24, 24, 29 had the layer
+                                         #   shape 25,524 steps of the turn; roll 5: the turn's held
+                                         #   tilt over-rendered its sway force at 8)
     velocity_m_s: [0.27, 0.27, 0.27]     # safety: 0.30
     velocity_deg_s: [27.0, 27.0, 36.0]   # safety: 30, 30, 40
     acceleration_m_s2: [2.4, 2.4, 2.4]   # the safety layer's braking plans: 0.5 x 4.9
@@ -73,6 +74,11 @@ mpc:
                                             #   manoeuvres' rates (docs/cueing.md, "False-cue rows")
     false_cue_horizon_s: 1.0   # ... at the block ends up to this far ahead
     false_cue_slack_weight: 30.0   # its slack's quadratic cost (normalised problem)
+    tilt_force_margin_m_s2: [0.10, 0.15]   # roll, pitch: the force the tilt renders through gravity
+                                           #   (-g roll, g pitch) between rest and the boat's predicted
+                                           #   force, widened by this (soft; 0 = none; docs/cueing.md)
+    tilt_force_horizon_s: 1.0  # ... at the block ends up to this far ahead
+    tilt_force_slack_weight: 30.0  # its slack's quadratic cost (normalised problem)
   solver:
     method: active_set         # active_set (Goldfarb-Idnani, exact) | admm
     max_iterations: 90         # per channel and solve: active-set steps (or ADMM iterations),

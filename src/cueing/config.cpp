@@ -140,6 +140,9 @@ MpcConfig parse_mpc(const config::Node& m, double washout_period_s) {
   c.false_cue_force_m_s2 = l.vec<3>("false_cue_force_m_s2");
   c.false_cue_horizon_s = l.number("false_cue_horizon_s");
   c.false_cue_slack_weight = l.number("false_cue_slack_weight");
+  c.tilt_force_margin_m_s2 = l.vec<2>("tilt_force_margin_m_s2");
+  c.tilt_force_horizon_s = l.number("tilt_force_horizon_s");
+  c.tilt_force_slack_weight = l.number("tilt_force_slack_weight");
 
   const auto s = m.child("solver");
   c.solver = s.choice("method") == "admm" ? MpcSolver::kAdmm : MpcSolver::kActiveSet;

@@ -12,6 +12,9 @@ namespace {
 constexpr double kG = kGravity_m_s2;
 constexpr double kWidenS = 0.1;  // tilt-rate rows widened to the free response before this
 constexpr double kFcOpen = 20.0;  // false-cue rows: bound widening per unit of the boat's cue / margin
+// Tilt-force rows ask the tilt to move toward their band at most this share of the tilt rate:
+// the tilt-rate band holds at the block ends only, and inside a long block the rate overshoots.
+constexpr double kBandReach = 0.75;
 constexpr double kSlackQuad = 1e3, kSlackLin = 0.0;  // slack cost (normalised Hessian: mean diag 1)
 }  // namespace
 
@@ -35,6 +38,19 @@ struct MpcCueing::Channel {
   int nf = 0, mf = 0, fc_row0 = 0;  // outputs with rows, block ends with rows, first row
   Eigen::MatrixXd RefX, RefU;  // predicted boat perceived force / margin, per (block end, output)
   Eigen::VectorXd ref_fc;
+  // Tilt-force band rows: the gravity part of the specific force that the roll / pitch angle
+  // renders (−g·φ, g·θ) stays between rest and the boat's predicted force, widened by a margin:
+  // value/m + s ≥ min(0, f_k)/m − 1 and value/m − s ≤ max(0, f_k)/m + 1, one slack per DoF.
+  struct BandRow {
+    int row;       // first of the pair
+    int force;     // output index of the boat's force on that axis (ub)
+    double gain;   // the boat's force rate -> its force at this sample, per margin (age / m)
+    double inv_m;  // 1 / margin
+    int state;     // the angle's plant state
+    double sg_m;   // s_g / m: angle -> rendered force per margin
+    double reach;  // g·Ω_t·t_k / m: how far the tilt can move by this sample at the tilt rate
+  };
+  std::vector<BandRow> band;
   struct Solver {
     std::unique_ptr<AdmmQp> admm;
     std::unique_ptr<ActiveSetQp> as;
@@ -49,7 +65,7 @@ struct MpcCueing::Channel {
     int iterations() const noexcept { return as ? as->iterations() : admm->iterations(); }
   };
   std::unique_ptr<Solver> qp;
-  Eigen::VectorXd x, xb, x0n, xbn, ub, u0, off, jd;
+  Eigen::VectorXd x, xb, x0n, xbn, ub, ub_prev, u0, off, jd;
   double q_slack = 0;
   int nu = 0;
   Eigen::MatrixXd Mj, Nj;  // jerk = jmax (M α + N x₀)
@@ -134,7 +150,26 @@ MpcCueing::MpcCueing(const CueingConfig& cfg) : cfg_(cfg), washout_(cfg.washout)
     }
     if (nf > 0 && mf == 0) mf = 1;
     ch->mf = mf;
-    const int ns = 3 * nd + nf;  // slacks: position, velocity, acceleration per DoF; false-cue rows
+    // Tilt DoFs with a tilt-force band (local index, margin), and the block ends with rows.
+    std::vector<std::pair<int, double>> tb;
+    for (int i = 0; i < nd; ++i) {
+      const int dof = m.dofs[static_cast<std::size_t>(i)];
+      if (dof != 3 && dof != 4) continue;
+      const double mg = mc.tilt_force_margin_m_s2[static_cast<std::size_t>(dof - 3)];
+      if (mg > 0) tb.emplace_back(i, mg);
+    }
+    const int nt = static_cast<int>(tb.size());
+    int mt = 0;
+    {
+      int t = 0;
+      for (int b : mc.blocks) {
+        t += b;
+        if (t * Tm <= mc.tilt_force_horizon_s + 1e-9) ++mt;
+      }
+    }
+    if (nt > 0 && mt == 0) mt = 1;
+    const int ns = 3 * nd + nf + nt;  // slacks: position, velocity, acceleration per DoF; false-cue
+                                      // rows; tilt-force bands
     ch->n = nu + ns;
     const int n = ch->n;
     ch->jmax.resize(nd);
@@ -186,7 +221,8 @@ MpcCueing::MpcCueing(const CueingConfig& cfg) : cfg_(cfg), washout_(cfg.washout)
     // (value + slack >= -limit, value - slack <= limit), in units of the limit.
     const int srows = 3 * nd * ch->M;
     ch->fc_row0 = nu + ns + 2 * srows;
-    ch->rows = ch->fc_row0 + 2 * nf * mf;
+    const int tb_row0 = ch->fc_row0 + 2 * nf * mf;
+    ch->rows = tb_row0 + 2 * nt * mt;
     ch->RefX = Eigen::MatrixXd::Zero(nf * mf, nb);
     ch->RefU = Eigen::MatrixXd::Zero(nf * mf, ny);
     ch->ref_fc = Eigen::VectorXd::Zero(nf * mf);
@@ -205,6 +241,7 @@ MpcCueing::MpcCueing(const CueingConfig& cfg) : cfg_(cfg), washout_(cfg.washout)
     }
     double decay = 1.0;
     int b_next = 0;
+    double tilt_age = 1.5 * Tm;  // tilt-force target: age of the reference at sample k
     for (int k = 0; k < N; ++k) {
       const int b = block_of[static_cast<std::size_t>(k)];
       // step k -> k+1
@@ -219,6 +256,7 @@ MpcCueing::MpcCueing(const CueingConfig& cfg) : cfg_(cfg), washout_(cfg.washout)
       // Perceived-error weight discounted with the prediction's age (the reference is a
       // guess that gets worse along the horizon); motion weights are not.
       const double disc = mc.error_discount_s > 0 ? std::exp(-(k + 1) * Tm / mc.error_discount_s) : 1.0;
+      tilt_age += Tm * std::pow(rho_ref, k);
       const double tdisc = mc.tilt_velocity_discount_s > 0 ? std::exp(-(k + 1) * Tm / mc.tilt_velocity_discount_s) : 1.0;
       const Eigen::MatrixXd W = CWC * disc + Qx * (last ? 1.0 + mc.terminal_factor : 1.0) + Qt * tdisc;
       const Eigen::MatrixXd GtW = G.transpose() * W;
@@ -257,6 +295,26 @@ MpcCueing::MpcCueing(const CueingConfig& cfg) : cfg_(cfg), washout_(cfg.washout)
           }
           ch->RefX.row(b_next * nf + f) = m.Cb.row(o) * Pb / mg;
           ch->RefU.row(b_next * nf + f) = m.Cb.row(o) * S / mg;
+        }
+        for (int t = 0; t < (b_next < mt ? nt : 0); ++t) {
+          const int i = tb[static_cast<std::size_t>(t)].first;
+          const double mg = tb[static_cast<std::size_t>(t)].second;
+          const int dof = m.dofs[static_cast<std::size_t>(i)];
+          const int axis = dof == 4 ? 0 : 1;
+          const double sg = dof == 4 ? kG : -kG;  // f_x = a_x + g θ, f_y = a_y − g φ
+          const int r = tb_row0 + 2 * (b_next * nt + t);
+          for (int h = 0; h < 2; ++h) {
+            A.block(r + h, 0, 1, nu) = sg * G.row(3 * i) / mg;
+            A(r + h, nu + 3 * nd + nf + t) = h == 0 ? 1.0 : -1.0;
+            ch->O.row(r + h) = sg * Phi.row(3 * i) / mg;
+          }
+          MpcCueing::Channel::BandRow br{r, -1, tilt_age / mg, 1.0 / mg, 3 * i, sg / mg,
+                                         kBandReach * kG * mc.tilt_rate_max_rad_s * (k + 1) * Tm / mg};
+          for (int o = 0; o < ny; ++o) {
+            const auto& out = m.outputs[static_cast<std::size_t>(o)];
+            if (out.otolith && out.axis == axis) br.force = o;
+          }
+          if (br.force >= 0) ch->band.push_back(br);
         }
         ++b_next;
       }
@@ -300,7 +358,10 @@ MpcCueing::MpcCueing(const CueingConfig& cfg) : cfg_(cfg), washout_(cfg.washout)
     Hf.topLeftCorner(nu, nu) = 0.5 * s * (H + H.transpose());
     // Slacks: a steep quadratic plus a linear term (exact penalty: a violation only where no
     // plan within the limits exists, e.g. after a fallback).
-    for (int k = nu; k < n; ++k) Hf(k, k) = k < nu + 3 * nd ? kSlackQuad : mc.false_cue_slack_weight;
+    for (int k = nu; k < n; ++k)
+      Hf(k, k) = k < nu + 3 * nd ? kSlackQuad
+                 : k < nu + 3 * nd + nf ? mc.false_cue_slack_weight
+                                        : mc.tilt_force_slack_weight;
     ch->q_slack = kSlackLin;
     ch->Fx *= s;
     ch->Fb *= s;
@@ -324,6 +385,7 @@ MpcCueing::MpcCueing(const CueingConfig& cfg) : cfg_(cfg), washout_(cfg.washout)
     ch->xb = Eigen::VectorXd::Zero(nb);
     ch->xbn = Eigen::VectorXd::Zero(nb);
     ch->ub = Eigen::VectorXd::Zero(ny);
+    ch->ub_prev = Eigen::VectorXd::Zero(ny);
     ch->u0 = Eigen::VectorXd::Zero(ny);
     ch->off = Eigen::VectorXd::Zero(ch->rows);
     ch->jd = Eigen::VectorXd::Zero(nd);
@@ -347,6 +409,7 @@ void MpcCueing::reset() noexcept {
     c->xb.setZero();
     c->xbn.setZero();
     c->ub.setZero();
+    c->ub_prev.setZero();
     c->u0.setZero();
     c->jd.setZero();
   }
@@ -433,7 +496,8 @@ void MpcCueing::advance_period_state() noexcept {
       c.x(3 * i + 1) = fallback_ ? out_v_[d] : v_[d];
       c.x(3 * i + 2) = fallback_ ? out_a_[d] : a_[d];
     }
-    // Boat: last period's average cue.
+    // Boat: last period's average cue (and the one before, for the band's extrapolation).
+    c.ub_prev = c.ub;
     for (std::size_t k = 0; k < m.outputs.size(); ++k)
       c.ub(static_cast<Eigen::Index>(k)) = sum_in_[static_cast<std::size_t>(m.outputs[k].boat_input)] * inv;
     if (!first_period_) {
@@ -481,6 +545,22 @@ void MpcCueing::prepare_solves() noexcept {
         lo = std::min(lo, c.off(r));
         hi = std::max(hi, c.off(r));
       }
+      qp.l()(r) = lo - c.off(r);
+      qp.u()(r + 1) = hi - c.off(r + 1);
+    }
+    for (const auto& b : c.band) {
+      // The tilt's share of the force between rest and the boat's. The boat's force at this
+      // sample: the last period's, carried on with its last change (decaying as the reference)
+      // for the reference's age — in waves the band's edge moves with the boat's own tilt; in a
+      // steady turn it stands still (a body rate like the banked turn's q = sin φ·r is no tilt).
+      const double df = (c.ub(b.force) - c.ub_prev(b.force)) / mc.period_s;
+      const double f = c.ub(b.force) * b.inv_m + df * b.gain;
+      // Never tighter than the tilt can get to at the tilt rate (so the rows ask for the
+      // fastest unwinding the canal threshold allows, not for a rotation the band forbids).
+      const double v0 = c.x0n(b.state) * b.sg_m;
+      const double lo = std::min(std::min(0.0, f) - 1.0, v0 + b.reach);
+      const double hi = std::max(std::max(0.0, f) + 1.0, v0 - b.reach);
+      const auto r = static_cast<Eigen::Index>(b.row);
       qp.l()(r) = lo - c.off(r);
       qp.u()(r + 1) = hi - c.off(r + 1);
     }

@@ -78,6 +78,16 @@ constexpr config::Param kRows[] = {
     number("mpc.limits.false_cue_slack_weight", "1", 1e-3, 1e6,
            "quadratic cost of the false-cue rows' slack (the problem is normalised to a mean Hessian diagonal 1)")
         .fallback(30.0),
+    vector("mpc.limits.tilt_force_margin_m_s2", 2, "m/s^2", 0, 10,
+           "roll, pitch: the force the tilt renders through gravity stays between rest and the boat's "
+           "predicted force, widened by this (soft); 0 = none")
+        .fallback(0.0),
+    number("mpc.limits.tilt_force_horizon_s", "s", 0.01, 6,
+           "tilt_force_margin_m_s2 holds at the block ends up to this far ahead (at least the first)")
+        .fallback(1.0),
+    number("mpc.limits.tilt_force_slack_weight", "1", 1e-3, 1e6,
+           "quadratic cost of the tilt-force rows' slack (normalised problem)")
+        .fallback(30.0),
     choice("mpc.solver.method", "active_set|admm",
            "QP solver: Goldfarb-Idnani dual active set (exact), or ADMM (the first solver, for comparison)")
         .fallback("active_set"),

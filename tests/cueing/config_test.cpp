@@ -101,7 +101,10 @@ TEST(CueingConfig, StructInitialisersAreTheRowsDefaults) {
   for (double v : c.mpc.tilt_velocity_scale_rad_s)
     EXPECT_EQ(v, deg_to_rad(t.at("mpc.weights.tilt_velocity_scale_deg_s").def));
   EXPECT_EQ(c.mpc.tilt_velocity_discount_s, t.at("mpc.weights.tilt_velocity_discount_s").def);
+  for (double v : c.mpc.tilt_force_margin_m_s2) EXPECT_EQ(v, t.at("mpc.limits.tilt_force_margin_m_s2").def);
+  EXPECT_EQ(c.mpc.tilt_force_horizon_s, t.at("mpc.limits.tilt_force_horizon_s").def);
+  EXPECT_EQ(c.mpc.tilt_force_slack_weight, t.at("mpc.limits.tilt_force_slack_weight").def);
   int with_default = 0;
   for (const auto& r : t.rows) with_default += r.presence == config::Presence::kDefault ? 1 : 0;
-  EXPECT_EQ(with_default, 8) << "a row with a default is not compared here";
+  EXPECT_EQ(with_default, 11) << "a row with a default is not compared here";
 }

@@ -117,7 +117,8 @@ TEST(MpcCueing, ASustainedBoatRateIsNotForcedOntoThePlatform) {
     if (k > 0) min_rate = std::min(min_rate, (p.pitch_rad - prev) / 0.001);
     prev = p.pitch_rad;
   }
-  EXPECT_LT(deg(max_pitch), 12.0);  // measured 8.7; the old band ran into the 24 deg box (24.8)
+  EXPECT_LT(deg(max_pitch), 12.0);  // measured 0.88 with the tilt-force band (8.7 without); the old
+                                    // rate band ran into the 24 deg box (24.8)
   EXPECT_GT(deg(min_rate), -(deg(cfg.mpc.tilt_rate_max_rad_s) + 0.2));
   EXPECT_EQ(m.counters().fallback_steps, 0u);
 }
@@ -311,4 +312,89 @@ TEST(MpcCueing, TiltVelocityCostSlowsTheSurgeStepsTilt) {
   std::printf("surge step pitch-rate error %.3f -> %.3f deg/s, f_x error %.3f -> %.3f m/s^2\n",
               deg(off.angular_rate[1].rms_error), deg(on.angular_rate[1].rms_error), off.specific_force[0].rms_error,
               on.specific_force[0].rms_error);
+}
+
+CueingConfig without_tilt_force_band() {
+  auto c = shipped();
+  c.mpc.tilt_force_margin_m_s2 = {0.0, 0.0};
+  return c;
+}
+
+TEST(MpcCueing, ShippedTiltForceBandCutsTheTurnsForceErrorAndItsSwayFalseCues) {
+  // The band keeps the force the roll/pitch angle renders through gravity between rest and the
+  // boat's: without it the turn's plan pitched to its box rendering the banked turn's body pitch
+  // rate (too much f_x) and held more port-down tilt than the boat's sway force (too much f_y,
+  // still held at the exit when the boat's perceived sway force flips).
+  const auto judge = load_cueing_file("config/cueing/default.yaml");
+  const auto man = make_manoeuvre("turn");
+  const auto off = evaluate(without_tilt_force_band(), judge, "turn", man.cues, nullptr, nullptr);
+  const auto on = evaluate(shipped(), judge, "turn", man.cues, nullptr, nullptr);
+  ASSERT_GT(shipped().mpc.tilt_force_margin_m_s2[0], 0.0);
+  EXPECT_LT(on.specific_force[0].rms_error, 0.5 * off.specific_force[0].rms_error);
+  EXPECT_LT(on.specific_force[1].rms_error, 0.7 * off.specific_force[1].rms_error);
+  EXPECT_LT(on.specific_force[1].false_cues, off.specific_force[1].false_cues);
+  EXPECT_EQ(on.angular_rate[0].false_cues, 0);  // the tilt does not unwind against the boat's roll
+  EXPECT_EQ(on.fallback_steps, 0u);
+  EXPECT_LE(on.peak_abs[3], shipped().mpc.position_max[3] * 1.02);
+  std::printf("turn f_x error %.3f -> %.3f, f_y error %.3f -> %.3f m/s^2, f_y false cues %d -> %d\n",
+              off.specific_force[0].rms_error, on.specific_force[0].rms_error, off.specific_force[1].rms_error,
+              on.specific_force[1].rms_error, off.specific_force[1].false_cues, on.specific_force[1].false_cues);
+}
+
+TEST(MpcCueing, TiltForceBandKeepsAWaveRollRenderedOneToOne) {
+  // In waves the boat's sway / surge force is mostly the gravity of its own roll / pitch: the
+  // band's far side is that force, carried on with its last change, so the plan still renders
+  // the roll and pitch nearly one to one (measured: roll-rate error 0.161 -> 0.215 deg/s, pitch
+  // 0.356 -> 0.368; the washout's 0.436 / 0.680): the MPC's waves advantage survives the band.
+  // (Without the extrapolation the band lags the boat's tilt: 0.674 / 1.320 deg/s.)
+  const auto judge = load_cueing_file("config/cueing/default.yaml");
+  const auto man = make_manoeuvre("waves");
+  const auto off = evaluate(without_tilt_force_band(), judge, "waves", man.cues, nullptr, nullptr);
+  const auto on = evaluate(shipped(), judge, "waves", man.cues, nullptr, nullptr);
+  const auto cl = evaluate(judge, judge, "waves", man.cues, nullptr, nullptr);
+  EXPECT_LT(on.angular_rate[0].rms_error, 1.5 * off.angular_rate[0].rms_error);
+  EXPECT_LT(on.angular_rate[1].rms_error, 1.1 * off.angular_rate[1].rms_error);
+  EXPECT_LT(on.angular_rate[0].rms_error, 0.5 * cl.angular_rate[0].rms_error);
+  EXPECT_LT(on.angular_rate[1].rms_error, 0.6 * cl.angular_rate[1].rms_error);
+  EXPECT_EQ(on.fallback_steps, 0u);
+  std::printf("waves roll-rate error %.3f -> %.3f, pitch-rate error %.3f -> %.3f deg/s\n",
+              deg(off.angular_rate[0].rms_error), deg(on.angular_rate[0].rms_error),
+              deg(off.angular_rate[1].rms_error), deg(on.angular_rate[1].rms_error));
+}
+
+TEST(MpcCueing, TiltForceBandHoldsAStaticBoatForceOnTheTilt) {
+  // A boat heeled 3 deg to starboard, at rest (sway force -g sin 3 deg, no rates, 30 s): the
+  // band's far side is that force, so the tilt renders it (roll starboard-down) but never more
+  // than it plus the margin (small-angle model: a little slack for the nonlinearity).
+  const auto cfg = shipped();
+  MpcCueing m(cfg);
+  const double phi = deg_to_rad(3.0);
+  MotionCue c;
+  c.f_H_H = {0.0, -kGravity_m_s2 * std::sin(phi), -kGravity_m_s2 * std::cos(phi)};
+  c.w_WH_H = {0.0, 0.0, 0.0};
+  const double fy = c.f_H_H[1];
+  double max_rendered = 0.0, min_roll = 0.0;
+  for (int k = 0; k < 30000; ++k) {
+    const auto p = m.step(c);
+    max_rendered = std::max(max_rendered, kGravity_m_s2 * std::sin(p.roll_rad));
+    min_roll = std::min(min_roll, p.roll_rad);
+  }
+  EXPECT_EQ(m.counters().fallback_steps, 0u);
+  EXPECT_LE(max_rendered, std::fabs(fy) + 1.2 * cfg.mpc.tilt_force_margin_m_s2[0]);
+  EXPECT_GT(max_rendered, 0.3 * std::fabs(fy));     // it renders a share of it, with the right sign
+  EXPECT_GT(min_roll, -deg_to_rad(0.2));            // never port-down against it
+  std::printf("boat sway force %.3f m/s^2, the tilt rendered at most %.3f, roll down to %.2f deg\n", fy,
+              max_rendered, deg(min_roll));
+}
+
+TEST(MpcCueing, TiltForceBandAllocatesNothingPerStep) {
+  MpcCueing m(shipped());
+  EXPECT_GT(m.constraints(0), MpcCueing(without_tilt_force_band()).constraints(0));  // the rows exist
+  const auto man = make_manoeuvre("turn");
+  test::AllocationCounter a;
+  test::MallocCounter ma;
+  for (std::size_t k = 0; k < 6000; ++k) m.step(man.cues[k]);
+  EXPECT_EQ(a.allocations(), 0u);
+  EXPECT_EQ(ma.allocations(), 0u);
+  EXPECT_GT(m.counters().solves, 1000u);
 }

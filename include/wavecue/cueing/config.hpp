@@ -131,6 +131,12 @@ struct MpcConfig {
   std::array<double, 3> false_cue_force_m_s2{0.0, 0.0, 0.0};
   double false_cue_horizon_s = 1.0;        // ... at the block ends up to this far ahead
   double false_cue_slack_weight = 30.0;    // quadratic cost of its slack (normalised problem)
+  // Tilt-force band: the specific force the roll / pitch angle renders through gravity (−g·φ,
+  // g·θ) stays between rest and the boat's predicted force, widened by this margin (roll,
+  // pitch; soft; 0 = none): the tilt neither over-renders the boat's force nor opposes it.
+  std::array<double, 2> tilt_force_margin_m_s2{0.0, 0.0};
+  double tilt_force_horizon_s = 1.0;       // ... at the block ends up to this far ahead
+  double tilt_force_slack_weight = 30.0;   // quadratic cost of its slack (normalised problem)
   // Solver: the dual active-set method (qp_active_set.hpp; iterations = active-set steps) or
   // ADMM (qp_admm.hpp; iterations = ADMM iterations).
   MpcSolver solver = MpcSolver::kActiveSet;
