@@ -154,7 +154,7 @@ TEST(Maneuvers, Turn15EntryIsAStablePlane) {
 struct LockTurn {
   double min_roll_deg = 0, max_roll_deg = 0, roll_half_s_deg = 0, max_yaw_rate = 0, loss_pct = 0;
 };
-LockTurn full_lock_turn(double entry_kn) {
+LockTurn full_lock_turn(double entry_kn, double helm_rad = brio_config().engine.max_rudder_rad) {
   FlatSea sea;
   BoatModel boat(brio_config(), sea);
   Helmsman pilot;
@@ -175,7 +175,7 @@ LockTurn full_lock_turn(double entry_kn) {
   double turned = 0.0, prev = boat.state().yaw_rad(), speed_sum = 0.0;
   int n = 0;
   for (int i = 1; i <= 60000 && turned < 2.0 * M_PI; ++i) {
-    if (!boat.step({thr, brio_config().engine.max_rudder_rad}, kNsPerMs).ok()) return r;
+    if (!boat.step({thr, helm_rad}, kNsPerMs).ok()) return r;
     const double roll = rad_to_deg(boat.state().roll_rad());
     r.min_roll_deg = std::min(r.min_roll_deg, roll);
     r.max_roll_deg = std::max(r.max_roll_deg, roll);
@@ -191,10 +191,10 @@ LockTurn full_lock_turn(double entry_kn) {
     }
   }
   r.loss_pct = n ? 100.0 * (1.0 - speed_sum / n / v0) : 0.0;
-  std::printf("full-lock turn entered at %.1f kn (throttle %.3f): roll %.1f..%.1f deg (%.1f at "
-              "0.5 s), max yaw rate %.2f rad/s, speed loss %.1f %%\n",
-              v0 / kKnot_m_s, thr, r.min_roll_deg, r.max_roll_deg, r.roll_half_s_deg,
-              r.max_yaw_rate, r.loss_pct);
+  std::printf("turn with the helm at %.0f deg entered at %.1f kn (throttle %.3f): roll %.1f..%.1f "
+              "deg (%.1f at 0.5 s), max yaw rate %.2f rad/s, speed loss %.1f %%\n",
+              rad_to_deg(helm_rad), v0 / kKnot_m_s, thr, r.min_roll_deg, r.max_roll_deg,
+              r.roll_half_s_deg, r.max_yaw_rate, r.loss_pct);
   return r;
 }
 
@@ -216,6 +216,18 @@ TEST(Maneuvers, FullLockTurnAt35KnotsBanksInwardAndNeverHeelsOutward) {
   EXPECT_GT(r.roll_half_s_deg, 5.0) << "banks into the turn";
   EXPECT_GT(r.min_roll_deg, -10.0) << "heels outward";
   EXPECT_LT(r.max_roll_deg, 30.0);
+}
+
+// Entered at 25 kn with the helm at 20 deg (of the 35 deg lock) the turn loses a real RIB's
+// 20-40 % of its speed (29.0 %, 2026-12-24 01:08 UTC; 15 deg: 20.5 %, 25 deg: 38.2 %, 30 deg:
+// 55.2 %, the lock: 62.8 %; docs/physics.md "Why the turn loses 59 %"): the model reaches the
+// band below full lock, not at it. Banks inward, never outward.
+TEST(Maneuvers, TurnAt25KnotsWithTheHelmAt20DegreesLosesTwentyToFortyPercent) {
+  const LockTurn r = full_lock_turn(25.0, deg_to_rad(20.0));
+  EXPECT_GT(r.loss_pct, 20.0);
+  EXPECT_LT(r.loss_pct, 40.0);
+  EXPECT_GT(r.min_roll_deg, -5.0) << "never heels outward";
+  EXPECT_GT(r.max_roll_deg, 5.0) << "banks into the turn";
 }
 
 // The speed autopilot holds 20 kn (was 18.9 kn while the engine was bistable at mid throttle).
