@@ -30,7 +30,7 @@ forces:
   water_drag_linear_speed_m_s: 0.5
   friction_roughness_allowance: 0.0004   # added to the ITTC-57 line
   planing:                          # strip theory on the bottom (forces.hpp, planing.hpp)
-    added_mass_coefficient: 1.0
+    added_mass_coefficient: 0.75    # k_a: low aspect-ratio planing bottom (docs/physics.md "Porpoising")
     lateral_added_mass_coefficient: 1.0
     transom_relief: 0.4
   wave_making:                      # displacement wave resistance, the pre-planing hump (forces.hpp)

@@ -21,12 +21,15 @@
 //                 F_f = 1/2 rho_w C_w,k A_f^sub |u.n_f| (|u.n_f| + v0) (-n_f)  if u . n_f < 0  (6)
 //                 (v0 = 0 is the paper; v0 > 0 adds a linear part that stands for wave-radiation
 //                 damping, which a quadratic drag lacks at small speeds: the boat settles)
-//   skin friction (ITTC-57 + roughness allowance) on each submerged bottom face, along the flow
-//                 past it, at the face centre:
-//                 F = 1/2 rho_w C_F A_+z^sub k_i |u_t| (u_x, u_y, 0),  C_F = 0.075/(log10 Re - 2)^2
-//                 + dC_F, Re = |u| L_wet / nu, L_wet the wetted length of the bottom this
-//                 evaluation (from the strips below), k_i = 1/cos(deadrise) of the cube's
-//                 strip side (a face is the plan projection of the V panel it stands for).
+//   skin friction (ITTC-57 + roughness allowance), C_F = 0.075/(log10 Re - 2)^2 + dC_F,
+//                 Re = |u| L_wet / nu, L_wet the keel's wetted length this evaluation (from the
+//                 strips below). In a planing strip, on each side's wetted panel (keel to the
+//                 geometric wetted half-beam c_g = min(z / tan b_W, b_c), slant area
+//                 a c_g / cos b: the same for any cube size), along the water's flow in the
+//                 panel's plane, at the panel's centre: F = 1/2 rho_w C_F A |u_t| u_t. Outside
+//                 the strips (the bow ahead of them, the tubes' aft cones), on each submerged
+//                 bottom face: F = 1/2 rho_w C_F A_+z^sub |u_t| (u_x, u_y, 0). The strips'
+//                 cubes' faces carry none (no double count).
 //   planing       strip theory on the bottom (docs/physics.md "Planing"): the cubes with the
 //                 same lattice x index form a transverse strip; at load each side of a strip is
 //                 fitted with a wedge (keel height k, deadrise b, chine half-beam b_c) from its
@@ -89,6 +92,9 @@ struct ForceParams {
   std::array<double, 3> water_drag{0.5, 1.2, 1.0};  // C per face axis x, y, z
   double water_linear_speed_m_s = 0.0;  // v0: water drag ~ u(|u| + v0) (linear damping)
   bool friction = true;                 // ITTC-57 skin friction on the wetted bottom
+  // Friction area of a planing strip's panel: the geometric wetted half-beam z / tan b (false,
+  // shipped) or the Wagner-wetted one pi/2 z / tan b of the pressure (true). Not a YAML key.
+  bool friction_on_wagner_beam = false;
   double roughness_allowance = 0.0004;  // dC_F added to the ITTC line
   bool planing = true;                  // strip-theory bottom pressure and added mass
   double added_mass_coefficient = 1.0;  // k_a
@@ -119,7 +125,8 @@ struct ForceBreakdown {
   Wrench inertia;            // -M_A dnu/dt: the water's reaction to the acceleration (added mass)
   double submerged_volume_m3 = 0.0;
   double helix_submerged = 0.0;     // wetted fraction of the propeller disc
-  double wetted_area_m2 = 0.0;      // wetted bottom (friction area)
+  double wetted_area_m2 = 0.0;      // wetted bottom (friction area: strips + other cubes' faces)
+  double friction_area_strips_m2 = 0.0;  // of it, the planing strips' wetted panels
   double wetted_length_m = 0.0;     // of the bottom, along x
   double reynolds = 0.0;            // of the friction line
   double friction_coefficient = 0.0;  // C_F + dC_F

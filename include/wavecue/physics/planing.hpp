@@ -56,7 +56,9 @@ struct PlaningGeometry {
   std::vector<Strip> strips;               // planing strips only, aft to forward
   double chine_beam_m = 0.0;               // mean beam: bottom plan area / length (B of C_V)
   double x_transom_B = 0.0;                // aft edge of the aftmost planing strip
-  std::vector<double> bottom_area_factor;  // per hull cube: 1/cos(b) of its strip side, else 1
+  // Per hull cube: 0 in a planing strip (the strip carries the skin friction of its wetted
+  // bottom, add_strip_forces), else 1 (the cube's wetted bottom face carries it).
+  std::vector<double> bottom_area_factor;
   // Per hull cube: 0 where the +x face is a riser of the bottom's steps in a planing strip (the
   // strips carry the pressure on that surface; face drag there would count it twice), else 1.
   std::vector<double> front_face_factor;
@@ -72,6 +74,9 @@ struct PlaningParams {
   double strip_length_m = 0.1;                  // a
   double relief_length_m = 0.0;                 // k_r B C_V this step (0: no relief)
   double beam_m = 0.0;                          // B of the relief length (the bottom's span)
+  // Skin friction of the strips' wetted bottom: on the geometric wetted half-beam
+  // min(z / tan b_W, b_c) (false) or on the Wagner-wetted one (true, as the pressure).
+  bool friction_on_wagner_beam = false;
 };
 
 /// The rigid body's motion this evaluation, in B (about / of the CoM).
@@ -91,6 +96,12 @@ struct PlaningSums {
   double wet_x_min = 1e9, wet_x_max = -1e9;  // extent of the strips with z > 0 (B)
   double wetted_bottom_m2 = 0.0; // sum of 2 c a / cos(b): the Wagner wetted bottom
   double wetted_plan_m2 = 0.0;   // sum of 2 c a: its plan view (mean wetted length = this / B)
+  double friction_area_m2 = 0.0; // the panels' friction area (PlaningParams::friction_on_wagner_beam)
+  // Skin friction for C_F = 1: sum of 1/2 rho A |u_t| u_t on each side's wetted panel (u_t the
+  // water's velocity past it, in its plane) and its moment about the CoM; the friction is
+  // C_F times these (C_F is known only once the wetted length of every strip is).
+  Eigen::Vector3d friction_unit_F_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d friction_unit_M_B = Eigen::Vector3d::Zero();
   void clear() noexcept { *this = PlaningSums{}; }
 };
 

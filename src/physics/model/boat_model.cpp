@@ -63,7 +63,7 @@ class ForceWorkspace {
   PlaningGeometry planing;
   std::vector<std::uint32_t> strip_ref;
   std::vector<double> strip_zeta;       // keel immersion at each strip centre, this evaluation
-  std::vector<double> bfac;             // bottom-face area factor, workspace order
+  std::vector<double> bfac;             // bottom-face friction factor (0 in a planing strip)
   std::vector<double> wxf;              // water drag factor of the +x face (0: bottom riser)
   std::vector<double> dtr;              // distance of the cube centre ahead of the transom, m
   double chine_beam = 0.0;
@@ -226,7 +226,8 @@ void cube_forces(const KernelIn& in, KernelOut& o) noexcept {
     const double fwx = -rel * cwx * (Ap0 * nx * (nx - v0) - An0 * px * (px + v0));
     const double fwy = -rel * cwy * (Ap1 * ny * (ny - v0) - An1 * py * (py + v0));
     const double fwz = -rel * cwz * (Ap2 * nz * (nz - v0) - An2 * pz * (pz + v0));
-    // Skin friction on the wetted bottom face (its panel area), along the flow, at the face.
+    // Skin friction on the wetted bottom face, along the flow, at the face: only outside the
+    // planing strips (bfac 0 inside: the strips carry it on their wetted panels).
     const double Ab = Ap2 * bfac[i];
     const double ut = std::sqrt(ux * ux + uy * uy);
     const double ffx = cf * Ab * ut * ux, ffy = cf * Ab * ut * uy;
@@ -747,6 +748,7 @@ void stage_planing(ForceWorkspace& w, const BoatConfig& cfg, Eval& e) noexcept {
     pp.added_mass_coefficient = P.added_mass_coefficient;
     pp.lateral_added_mass_coefficient = P.lateral_added_mass_coefficient;
     pp.strip_length_m = a;
+    pp.friction_on_wagner_beam = P.friction_on_wagner_beam;
     const double B = std::max(w.chine_beam, a);
     const double cv = speed / std::sqrt(P.gravity_m_s2 * B);
     pp.relief_length_m = P.transom_relief * B * cv;
@@ -879,8 +881,10 @@ void stage_assemble(const ForceWorkspace& w, const BoatConfig& cfg, const Eval& 
   b.buoyancy.M_B = Eigen::Vector3d(k[1], k[2], k[3]).cross(fb);
   b.water.F_B = Eigen::Vector3d(k[4], k[5], k[6]);
   b.water.M_B = Eigen::Vector3d(k[7], k[8], k[9]);
-  b.friction.F_B = Eigen::Vector3d(k[10], k[11], 0.0);
-  b.friction.M_B = Eigen::Vector3d(k[12], k[13], k[14]);
+  // Friction: the cubes' bottom faces outside the planing strips, and the strips' wetted
+  // panels (PlaningSums: per unit C_F, scaled by this evaluation's C_F).
+  b.friction.F_B = Eigen::Vector3d(k[10], k[11], 0.0) + e.Cf * e.planing.friction_unit_F_B;
+  b.friction.M_B = Eigen::Vector3d(k[12], k[13], k[14]) + e.Cf * e.planing.friction_unit_M_B;
   b.air.F_B = Eigen::Vector3d(k[15], k[16], k[17]);
   b.air.M_B = Eigen::Vector3d(k[18], k[19], k[20]);
   b.planing.F_B = e.planing.F_B;
@@ -892,7 +896,8 @@ void stage_assemble(const ForceWorkspace& w, const BoatConfig& cfg, const Eval& 
   b.lower_unit.M_B = r_p.cross(e.prop.lower_unit_B);
   b.propulsion = e.prop;
   b.submerged_volume_m3 = k[0];
-  b.wetted_area_m2 = k[21];
+  b.wetted_area_m2 = k[21] + e.planing.friction_area_m2;
+  b.friction_area_strips_m2 = e.planing.friction_area_m2;
   b.wetted_length_m = e.wetted_length;
   b.reynolds = e.reynolds;
   b.friction_coefficient = e.Cf;

@@ -35,7 +35,7 @@ constexpr config::Param kBoatRows[] = {
     number("forces.friction_roughness_allowance", "1", 0.0, 0.0008,
            "ITTC-57 correlation allowance; 0.0004 for planing hulls (ITTC 1978 practice)"),
     number("forces.planing.added_mass_coefficient", "1", 0.6, 1.2,
-           "k_a of m_a = k_a rho pi/2 c^2 (Zarnick 1978: 1 for slender V sections; < 1 low aspect)"),
+           "k_a of m_a = k_a rho pi/2 c^2 (Zarnick 1978: 1 for slender V sections; < 1 low aspect: Pabst's 3-D factor 0.5-0.6 for a planing bottom ~1.7 beams long)"),
     number("forces.planing.lateral_added_mass_coefficient", "1", 0.5, 1.2,
            "k_y of m_y = k_y rho pi/2 z^2 (a vertical plate of depth z with its mirror image: 1)"),
     number("forces.planing.transom_relief", "1", 0.0, 1.0,

@@ -201,10 +201,18 @@ PlaningGeometry build_planing_geometry(const HullCubes& hull) {
         }
       }
   }
-  // Friction area of the bottom faces: a face is the plan view of its panel.
-  for (std::size_t s = 0; s < strips.size(); ++s)
-    for (const auto& [cube, side] : bottoms[s])
-      g.bottom_area_factor[cube] = std::sqrt(1.0 + strips[s].tan_b[side] * strips[s].tan_b[side]);
+  // Skin friction: a planing strip carries it on its wetted panels (add_strip_forces), whose
+  // area does not depend on the cube size; its cubes' bottom faces carry none (it would count
+  // twice). Every cube of a planing strip's lattice x index, not only the lowest face of a
+  // column: the panels reach to the chine, over all of the strip's columns.
+  {
+    std::vector<std::int32_t> strip_i;
+    for (const Strip& st : strips) strip_i.push_back(static_cast<std::int32_t>(std::lround(st.x_B / a - 0.5)));
+    std::sort(strip_i.begin(), strip_i.end());
+    for (std::size_t c = 0; c < n; ++c)
+      if (std::binary_search(strip_i.begin(), strip_i.end(), hull.lattice()[c][0]))
+        g.bottom_area_factor[c] = 0.0;
+  }
   // Keel slope from the neighbours (strips need not be contiguous at the ends: use x).
   for (std::size_t s = 0; s < strips.size(); ++s) {
     const std::size_t lo = s == 0 ? 0 : s - 1, hi = s + 1 < strips.size() ? s + 1 : s;
@@ -316,6 +324,21 @@ void add_strip_forces(const Strip& s, const PlaningParams& p, const PlaningKinem
     add_mass(r, n, w * m);
     out.wetted_bottom_m2 += a * c / cb;
     out.wetted_plan_m2 += a * c;
+    // Skin friction on the wetted panel (from its wetted edge over c_f, slant width
+    // c_f / cos b), along the water's flow past it (its velocity in the panel's plane), at the
+    // panel's centre. Shear, not pressure: no transom relief.
+    const double c_geo = std::min(z / tbw, s.b_c[si]);
+    const double c_f = p.friction_on_wagner_beam ? c : c_geo;
+    const double A_f = a * c_f / cb;
+    const double ycf = from_chine ? s.b_c[si] - 0.5 * c_f : 0.5 * c_f;
+    const Eigen::Vector3d r_f =
+        Eigen::Vector3d(x_s, sg * ycf, s.k_B - ycf * tb) - k.p_BCm;
+    const Eigen::Vector3d u_f = -(v + om.cross(r_f) - uw);
+    const Eigen::Vector3d u_t = u_f - u_f.dot(n) * n;
+    const Eigen::Vector3d F_f = (0.5 * p.rho * A_f * u_t.norm()) * u_t;
+    out.friction_unit_F_B += F_f;
+    out.friction_unit_M_B += r_f.cross(F_f);
+    out.friction_area_m2 += A_f;
   }
   if (!keel_wet) return;
   const double a = a_strip * wet_fraction;  // the keel's wetted part of the strip

@@ -25,3 +25,7 @@ wavecue_test(physics_drift_test SOURCES drift_test.cpp DEPS wavecue::physics)
 # not a test: docs/physics.md "Why the turn loses 59 %").
 add_executable(physics_turn_levers turn_levers.cpp)
 target_link_libraries(physics_turn_levers PRIVATE wavecue::physics wavecue_warnings)
+# Full throttle with the load, engine trim and planing coefficients changed: pitch and heave
+# (a diagnostic tool, not a test: docs/physics.md "Porpoising and the heave-pitch mode").
+add_executable(physics_porpoise_sweep porpoise_sweep.cpp)
+target_link_libraries(physics_porpoise_sweep PRIVATE wavecue::physics wavecue_warnings)

@@ -78,17 +78,20 @@ class SteadyRun {
 // Side force of the strips against drift: opposing it, odd in beta and linear at small drift
 // (slender-body lift, Y = -U v m_y at the end of the wetted length, v = U sin beta), in front of
 // the hump (throttle 0.3, ~6 kn: the boat does not get over the hump at this throttle) and
-// planing (0.5, ~24 kn); the hull's side force (strips, cross-flow face drag, friction) opposes
+// planing (0.6, ~27 kn: asserted over 20 kn); the hull's side force (strips, cross-flow face drag, friction) opposes
 // the drift too. Where it acts is printed and bounded to the hull (from the CoM, + forward). In
 // front of the hump the lift from drift acts ahead of the CoM (asserted: the bow is still deep
-// in the water there). Measured 2026-12-24 00:37 UTC (docs/physics.md "Manoeuvring forces of
-// the hull"): -209 N/deg at 6.3 kn, 0.59 m ahead of the CoM; -1,237 N/deg at 24.0 kn, 0.33 m
-// aft: on the plane not ahead of the CoM (not asserted).
+// in the water there). Measured 2026-12-24 01:05 UTC (docs/physics.md "Manoeuvring forces of the hull"):
+// -176 N/deg at 6.2 kn, 0.64 m ahead of the CoM, and on the plane not ahead of the CoM (not
+// asserted; the figures there: docs/physics.md).
 TEST(Drift, SideForceIsLinearInSmallDriftAndOpposesIt) {
-  for (double throttle : {0.3, 0.5}) {
+  for (double throttle : {0.3, 0.6}) {
     SteadyRun run(brio_config(), throttle);
     ASSERT_TRUE(run.ok());
     const Drifted z = run.at(0.0);
+    if (throttle > 0.4) {
+      ASSERT_GT(z.U / kKnot_m_s, 20.0) << "the planing case must be planing";
+    }
     std::printf("throttle %.1f: %.2f kn, straight: strips F_y %.2f N, M_z %.2f N m\n", throttle,
                 z.U / kKnot_m_s, z.F_planing.y(), z.M_planing.z());
     double y1 = 0.0;
@@ -124,15 +127,14 @@ TEST(Drift, SideForceIsLinearInSmallDriftAndOpposesIt) {
 // The strips' force law and their added-mass matrix are separate code; the part of N not
 // explained by the lift at the transom, N - x_T Y, must be the destabilising Munk moment, at
 // least -U v m_22 and not more than 3x it. It is more than the plate's value (measured
-// 2026-12-24 00:37 UTC: 1.52x with the transom relief off (8.4 kn: without the relief the boat
-// stays in front of the hump at throttle 0.5), 2.28x with it on (24.0 kn), docs/physics.md
+// at throttle 0.6 with the relief on and off, docs/physics.md
 // "Manoeuvring forces of the hull"): the bottom panels of the V add a side force of their own where the drift
 // raises the normal velocity of one side, and the relieved strips near the transom shed less.
 TEST(Drift, MunkMomentIsTheSwayAddedMassTimesUv) {
   BoatConfig no_relief = brio_config();
   no_relief.forces.transom_relief = 0.0;
   for (int relief = 0; relief < 2; ++relief) {
-    SteadyRun run(relief ? brio_config() : no_relief, 0.5);
+    SteadyRun run(relief ? brio_config() : no_relief, 0.6);
     ASSERT_TRUE(run.ok());
     const double x_T = run.x_transom_from_CoM();
     for (double beta : {1.0, 2.0}) {

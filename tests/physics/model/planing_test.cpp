@@ -110,13 +110,12 @@ Kick kicked_pitch(const BoatConfig& c) {
 
 // Loaded far aft and trimmed out, a planing boat runs at a higher trim and its heave-pitch mode
 // loses damping (the way into porpoising, Day & Haag 1952: the higher the running trim, the
-// nearer the limit). At the default load the kicked boat rings down (measured 2026-12-23: decay
-// 0.29, trim 3.3 deg); with 400 kg at the transom and the engine trimmed out to 16 deg it runs
-// 1.7 deg more bow-up and rings longer (decay 0.80). With the shipped k_a = 1 it does not
-// porpoise there: the oscillation decays (docs/physics.md "Porpoising").
+// nearer the limit). At the default load the kicked boat rings down; with 400 kg at the
+// transom and the engine trimmed out to 16 deg it runs > 1.5 deg more bow-up and rings longer
+// (docs/physics.md "Porpoising").
 // The shipped boat with the crew (mass, x) and the engine trim changed, and optionally the
-// added-mass coefficient k_a.
-BoatConfig loaded(double crew_kg, double crew_x_m, double trim_deg, double k_a = 1.0) {
+// added-mass coefficient k_a (< 0: as shipped).
+BoatConfig loaded(double crew_kg, double crew_x_m, double trim_deg, double k_a = -1.0) {
   std::ifstream f(testing::brio_path());
   std::stringstream ss;
   ss << f.rdbuf();
@@ -131,7 +130,7 @@ BoatConfig loaded(double crew_kg, double crew_x_m, double trim_deg, double k_a =
                 crew_kg, crew_x_m);
   rep("{name: crew, mass_kg: 160, position_m: [3.0, 0.0, -0.7]}", crew);
   rep("thrust_trim_deg: 4 ", "thrust_trim_deg: " + std::to_string(trim_deg) + " ");
-  rep("added_mass_coefficient: 1.0", "added_mass_coefficient: " + std::to_string(k_a));
+  if (k_a > 0.0) rep("    added_mass_coefficient: 0.75 ", "    added_mass_coefficient: " + std::to_string(k_a) + " ");
   return load_boat_string(y, testing::brio_path());
 }
 
@@ -149,57 +148,46 @@ TEST(Planing, HeavePitchModeLosesDampingLoadedAftAndTrimmedOut) {
   EXPECT_GT(a.decay, 1.5 * base.decay) << "loaded aft and trimmed out, the mode rings longer";
 }
 
-// Porpoising. With the added-mass coefficient at the low end of its documented range (k_a 0.6,
-// a bottom of low aspect ratio: the planing RIB's wetted length is ~1.7 beams) the boat runs
-// steady at the default load, and porpoises loaded far aft: 320 kg at the transom (x 0.3 m)
-// with the engine at its normal 4 deg trim, and 400 kg there trimmed out to 16 deg, oscillate
-// in pitch by degrees and in heave by centimetres at full throttle, still 20 s later (a
-// sustained cycle, not a transient). Measured 2026-12-23 21:52 UTC: 0.00 deg at the default
-// load; 3.0 deg and 7 cm at 5.55 deg running trim; 9.7 deg (5.5 deg 20 s later) and 18 cm at
-// 9.0 deg and 30.3 kn. Trimmed out alone (16 deg, crew at the console) it does not porpoise
-// (0.00 deg at 4.25 deg trim); the shipped k_a = 1 porpoises only mildly, at 440-520 kg at the
-// transom (ShippedBoatPorpoisesMildlyAtItsLimitLoadedFarAft; docs/physics.md "Porpoising").
-TEST(Planing, PorpoisesLoadedFarAftWithTheLowAddedMassCoefficient) {
-  const Pitch base = full_throttle_pitch(loaded(160.0, 3.0, 4.0, 0.6), true);
-  const Pitch aft = full_throttle_pitch(loaded(320.0, 0.3, 4.0, 0.6), true);
-  const Pitch aft_out = full_throttle_pitch(loaded(400.0, 0.3, 16.0, 0.6), true);
-  for (const auto& [name, p] : {std::pair{"default load", base}, std::pair{"320 kg aft", aft},
-                                std::pair{"400 kg aft, trim 16", aft_out}})
-    std::printf("k_a 0.6, %s: %.1f kn, trim %.2f deg, pitch p2p %.3f deg (20 s later %.3f), heave "
-                "p2p %.4f m\n", name, p.kn, p.mean_deg, p.p2p_deg, p.p2p_late_deg, p.heave_p2p_m);
-  EXPECT_GT(base.kn, 35.0);
-  EXPECT_LT(base.p2p_deg, 0.5);
-  EXPECT_LT(base.p2p_late_deg, 0.5);
-  for (const Pitch& p : {aft, aft_out}) {
-    EXPECT_GT(p.kn, 28.0);
-    EXPECT_GT(p.p2p_deg, 1.5) << "loaded far aft the boat porpoises";
-    EXPECT_GT(p.p2p_late_deg, 1.5) << "and keeps porpoising";
-    EXPECT_GT(p.heave_p2p_m, 0.03);
-  }
-}
-
-// The shipped boat (k_a = 1) at its porpoising limit: 480 kg at the transom (x 0.3 m) puts the
-// running trim at about 5 deg (Day & Haag 1952 / Savitsky 1964: the limit trim rises with
-// deadrise and lift coefficient, 4-8 deg for 10-20 deg deadrise), and there the heave-pitch
-// mode no longer decays: a pitch and heave oscillation that is as large 20 s later (a limit
-// cycle: mild porpoising), where the default load runs dead steady. Measured 2026-12-23:
-// 440 / 480 / 520 kg there: trim 4.83 / 5.00 / 5.18 deg, pitch peak-to-peak 0.33 / 0.50 / 0.82
-// deg over 30-40 s and 0.40 / 0.58 / 0.80 deg over 50-60 s, heave 0.8-1.8 cm
-// (docs/physics.md "Porpoising").
-TEST(Planing, ShippedBoatPorpoisesMildlyAtItsLimitLoadedFarAft) {
+// Porpoising of the shipped boat (k_a 0.75: a planing bottom of low aspect ratio, ~1.7 beams
+// wetted). At the default load it runs dead steady at full throttle; loaded far aft it
+// porpoises, as real boats do: 480 kg at the transom (x 0.3 m) puts the running trim near 6 deg
+// and the boat oscillates by degrees in pitch and centimetres in heave, still 20 s later (a
+// sustained cycle). Below 400 kg there the oscillation dies out. Measured 2026-12-24
+// (docs/physics.md "Porpoising"): default 0.00 deg; 320 kg 0.29 deg, 0.10 deg 20 s later;
+// 480 kg at 5.8 deg trim: 2.63 / 2.12 deg and 5.6 cm of heave.
+TEST(Planing, PorpoisesLoadedFarAft) {
   const Pitch base = full_throttle_pitch(brio_config(), true);
+  const Pitch below = full_throttle_pitch(loaded(320.0, 0.3, 4.0), true);
   const Pitch aft = full_throttle_pitch(loaded(480.0, 0.3, 4.0), true);
-  for (const auto& [name, p] : {std::pair{"default load", base}, std::pair{"480 kg aft", aft}})
+  for (const auto& [name, p] : {std::pair{"default load", base}, std::pair{"320 kg aft", below},
+                                std::pair{"480 kg aft", aft}})
     std::printf("shipped, %s: %.1f kn, trim %.2f deg, pitch p2p %.3f deg (20 s later %.3f), "
                 "heave p2p %.4f m\n", name, p.kn, p.mean_deg, p.p2p_deg, p.p2p_late_deg,
                 p.heave_p2p_m);
+  EXPECT_GT(base.kn, 35.0);
   EXPECT_LT(base.p2p_deg, 0.05);
   EXPECT_LT(base.p2p_late_deg, 0.05);
+  EXPECT_GT(below.kn, 35.0);
+  EXPECT_LT(below.p2p_late_deg, 0.3) << "below the limit the oscillation dies out";
+  EXPECT_GT(aft.kn, 32.0);
+  EXPECT_GT(aft.mean_deg, 5.3);
+  EXPECT_GT(aft.p2p_deg, 1.5) << "loaded far aft the boat porpoises";
+  EXPECT_GT(aft.p2p_late_deg, 1.5) << "and keeps porpoising";
+  EXPECT_GT(aft.heave_p2p_m, 0.03);
+}
+
+// What k_a does: with k_a 1 (Zarnick's slender-section value) the same 480 kg at the transom gives only a mild limit cycle, under 1 deg
+// (measured 2026-12-24: 0.34 / 0.34 deg, 5.0 deg trim): the strips' momentum lift grows with
+// k_a, which holds the hull higher and stiffer.
+TEST(Planing, SlenderSectionAddedMassPorpoisesOnlyMildly) {
+  const Pitch aft = full_throttle_pitch(loaded(480.0, 0.3, 4.0, 1.0), true);
+  std::printf("k_a 1, 480 kg aft: %.1f kn, trim %.2f deg, pitch p2p %.3f deg (20 s later %.3f), "
+              "heave p2p %.4f m\n", aft.kn, aft.mean_deg, aft.p2p_deg, aft.p2p_late_deg,
+              aft.heave_p2p_m);
   EXPECT_GT(aft.kn, 35.0);
-  EXPECT_GT(aft.mean_deg, 4.5);
-  EXPECT_GT(aft.p2p_late_deg, 0.3) << "at its limit trim the boat keeps oscillating";
-  EXPECT_GT(aft.p2p_late_deg, 0.8 * aft.p2p_deg) << "a sustained cycle, not a decaying transient";
-  EXPECT_GT(aft.heave_p2p_m, 0.005);
+  EXPECT_GT(aft.p2p_late_deg, 0.1);
+  EXPECT_LT(aft.p2p_late_deg, 1.0);
+  EXPECT_LT(aft.p2p_deg, 1.0);
 }
 
 // A symmetric wedge strip dropping vertically into calm water (no forward speed, no rotation):
@@ -385,6 +373,76 @@ TEST(Planing, AddedMassAfloatAndFrictionLineAtTopSpeed) {
   EXPECT_LT(f.friction_coefficient, 0.0030);
 }
 
+// The skin friction of the planing bottom is on the strips' wetted panels (the geometric
+// wetted half-beam z / tan b per side), so its area does not depend on the cube size: the RIB at
+// about 549, 4,000 and 20,000 cubes, put in one pose (B's origin, the transom keel, where the
+// 549-cube boat runs at top speed) with one velocity, has the same strips' friction area within
+// 1 % (on the cubes' bottom faces the areas were 3.20 against 4.00 m^2 at 536 / 4,002 cubes), and
+// the whole friction within 8 % (the tubes' aft cones, below). And it is counted once: the friction along the travel is
+// 1/2 rho C_F A U^2 of the reported area within 8 % (twice that if the cubes' faces in the
+// strips still carried their own).
+TEST(Planing, FrictionAreaIsTheStripsWettedBottomAtAnyCubeCount) {
+  FlatSea sea;
+  BoatModel coarse(brio_config(), sea);
+  ASSERT_TRUE(testing::run(coarse, {}, 5000));
+  ASSERT_TRUE(testing::run(coarse, {1.0, 0.0}, 40000));
+  const BoatState st = coarse.state();
+  const double U = st.speed_m_s();
+  ASSERT_GT(U / kKnot_m_s, 35.0);
+  struct Row {
+    double cubes, area, strips, friction_N, cf;
+  };
+  std::vector<Row> rows;
+  for (std::size_t target : {std::size_t{549}, std::size_t{4000}, std::size_t{20000}}) {
+    const BoatConfig c = load_boat_file(testing::brio_path(), target);
+    BoatModel b(c, sea);
+    const Eigen::Matrix3d R = st.q_WB.toRotationMatrix();
+    const Eigen::Vector3d r = b.p_BCm();
+    RigidState x;
+    x.q_WB = st.q_WB;
+    x.p_WC = st.p_WB + R * r;
+    x.w_WB_B = st.w_WB_B;
+    x.v_WC_W = st.v_WB_W + R * st.w_WB_B.cross(r);
+    x.engine_rad_s = st.engine_rad_s;
+    ForceResult out;
+    b.evaluate(x, {1.0, 0.0}, 0, out);
+    const ForceBreakdown& f = out.breakdown;
+    rows.push_back({static_cast<double>(c.hull.size()), f.wetted_area_m2,
+                    f.friction_area_strips_m2, f.resistance_friction_N, f.friction_coefficient});
+    std::printf("%6zu cubes: friction area %.3f m^2 (strips %.3f), C_F %.5f, friction %.0f N "
+                "(1/2 rho C_F A U^2 %.0f N)\n",
+                c.hull.size(), f.wetted_area_m2, f.friction_area_strips_m2,
+                f.friction_coefficient, f.resistance_friction_N,
+                0.5 * 1025.0 * f.friction_coefficient * f.wetted_area_m2 * U * U);
+    EXPECT_GT(f.friction_area_strips_m2, 0.9 * f.wetted_area_m2) << "planing: the strips carry it";
+    EXPECT_NEAR(f.resistance_friction_N,
+                0.5 * 1025.0 * f.friction_coefficient * f.wetted_area_m2 * U * U,
+                0.08 * f.resistance_friction_N) << c.hull.size() << " cubes";
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  {  // The alternative not shipped: the friction on the Wagner-wetted half-beam, pi/2 wider.
+    BoatConfig c = brio_config();
+    c.forces.friction_on_wagner_beam = true;
+    BoatModel b(c, sea);
+    RigidState x = coarse.rigid_state();
+    ForceResult out;
+    b.evaluate(x, {1.0, 0.0}, 0, out);
+    const double wa = out.breakdown.friction_area_strips_m2;
+    std::printf("Wagner-wetted friction area %.3f m^2 (x %.3f), friction %.0f N\n", wa,
+                wa / rows[0].strips, out.breakdown.resistance_friction_N);
+    EXPECT_GT(wa, 1.2 * rows[0].strips);
+    EXPECT_LT(wa, 0.5 * kPi * rows[0].strips + 1e-9);
+  }
+  for (const Row& q : {rows[0], rows[1]})
+    EXPECT_NEAR(q.strips, rows[2].strips, 0.01 * rows[2].strips) << q.cubes << " cubes";
+  // The rest is the tubes' aft cones behind the transom (not planing strips: no keel), on their
+  // cubes' bottom faces: 0.38 m above the keel at 536 cubes, 0.29-0.30 m at the finer lattices,
+  // so only these touch the water here (docs/physics.md "Convergence in cube count").
+  EXPECT_NEAR(rows[1].area, rows[2].area, 0.03 * rows[2].area);
+  EXPECT_NEAR(rows[1].friction_N, rows[2].friction_N, 0.04 * rows[2].friction_N);
+  EXPECT_NEAR(rows[0].friction_N, rows[2].friction_N, 0.08 * rows[2].friction_N);
+}
+
 // Savitsky (1964) for a prismatic hull of beam B and deadrise beta carrying the weight W at
 // speed V with its centre of pressure at the LCG (thrust and drag moments left out): the mean
 // wetted length lambda B from l_p / (lambda B) = 0.75 - 1 / (5.21 C_V^2 / lambda^2 + 2.39), and
@@ -456,7 +514,8 @@ TEST(Planing, WettedLengthShrinksAndCentreOfPressureMovesAftWithSpeed) {
     rows.push_back(r);
   }
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    EXPECT_LT(rows[i].keel, rows[i - 1].keel - 0.05) << "the keel's wetted length shrinks";
+    // The keel's crossing moves little (the bow's rocker: measured 4.22, 4.18, 4.06 m).
+    EXPECT_LT(rows[i].keel, rows[i - 1].keel - 0.02) << "the keel's wetted length shrinks";
     EXPECT_LT(rows[i].mean, rows[i - 1].mean - 0.2) << "the mean wetted length shrinks";
     EXPECT_LT(rows[i].cp, rows[i - 1].cp - 0.03) << "the centre of pressure moves aft";
   }

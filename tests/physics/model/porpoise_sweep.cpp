@@ -1,0 +1,106 @@
+// physics_porpoise_sweep: the shipped boat at full throttle in calm water with the load, the
+// engine trim and the planing coefficients changed, and its pitch and heave (docs/physics.md
+// "Porpoising and the heave-pitch mode"). A diagnostic tool, not a test: it asserts nothing and
+// is not run by ctest.
+//
+//   physics_porpoise_sweep [--ka K] [--crew-kg M] [--crew-x X] [--trim-deg D] [--cubes N]
+//                          [--relief K] [--wagner-friction]
+//
+// The crew point mass (160 kg at x 3.0 m, the console) is replaced by M kg at x X m (0.3 m:
+// at the transom); --trim-deg sets the engine trim (4 shipped); --ka the strips' added-mass
+// coefficient, --relief the transom relief; --wagner-friction puts the strips' skin friction on
+// the Wagner-wetted half-beam instead of the geometric one. The boat floats 5 s, then runs at
+// full throttle: printed are the mean speed and pitch over 30-40 s, the pitch and heave
+// peak-to-peak there, and the pitch peak-to-peak over 50-60 s (a decaying transient has died
+// out there, a porpoising boat still oscillates); and the friction area and force at 40 s.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "test_support.hpp"
+
+using namespace wavecue;
+using namespace wavecue::physics;
+
+int main(int argc, char** argv) {
+  double ka = -1.0, crew_kg = 160.0, crew_x = 3.0, trim = 4.0, relief = -1.0;
+  std::size_t cubes = 0;
+  bool wagner = false;
+  for (int i = 1; i < argc; ++i) {
+    const bool has = i + 1 < argc;
+    if (has && !std::strcmp(argv[i], "--ka")) {
+      ka = std::atof(argv[++i]);
+    } else if (has && !std::strcmp(argv[i], "--crew-kg")) {
+      crew_kg = std::atof(argv[++i]);
+    } else if (has && !std::strcmp(argv[i], "--crew-x")) {
+      crew_x = std::atof(argv[++i]);
+    } else if (has && !std::strcmp(argv[i], "--trim-deg")) {
+      trim = std::atof(argv[++i]);
+    } else if (has && !std::strcmp(argv[i], "--cubes")) {
+      cubes = static_cast<std::size_t>(std::atol(argv[++i]));
+    } else if (has && !std::strcmp(argv[i], "--relief")) {
+      relief = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--wagner-friction")) {
+      wagner = true;
+    } else {
+      std::fprintf(stderr, "unknown or incomplete option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  std::ifstream f(testing::brio_path());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string y = ss.str();
+  auto rep = [&](const std::string& a, const std::string& b) {
+    const auto p = y.find(a);
+    if (p == std::string::npos) throw std::runtime_error("not in the shipped boat: " + a);
+    y.replace(p, a.size(), b);
+  };
+  char crew[160];
+  std::snprintf(crew, sizeof crew, "{name: crew, mass_kg: %.1f, position_m: [%.3f, 0.0, -0.7]}",
+                crew_kg, crew_x);
+  rep("{name: crew, mass_kg: 160, position_m: [3.0, 0.0, -0.7]}", crew);
+  rep("thrust_trim_deg: 4 ", "thrust_trim_deg: " + std::to_string(trim) + " ");
+  BoatConfig c = load_boat_string(y, testing::brio_path(), cubes);
+  if (ka > 0.0) c.forces.added_mass_coefficient = ka;
+  if (relief >= 0.0) c.forces.transom_relief = relief;
+  c.forces.friction_on_wagner_beam = wagner;
+  FlatSea sea;
+  BoatModel b(c, sea);
+  if (!testing::run(b, {}, 5000) || !testing::run(b, {1.0, 0.0}, 30000)) {
+    std::printf("refused step\n");
+    return 1;
+  }
+  const ForceBreakdown fb = b.state().forces;
+  double lo = 1e9, hi = -1e9, zlo = 1e9, zhi = -1e9, sum = 0, v = 0, lo2 = 1e9, hi2 = -1e9;
+  for (int i = 0; i < 30000; ++i) {
+    if (!b.step({1.0, 0.0}, kNsPerMs).ok()) {
+      std::printf("refused step\n");
+      return 1;
+    }
+    const double p = rad_to_deg(b.state().pitch_rad()), z = b.state().p_WB.z();
+    if (i < 10000) {
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+      zlo = std::min(zlo, z);
+      zhi = std::max(zhi, z);
+      sum += p;
+      v += b.state().speed_m_s() / kKnot_m_s;
+    } else if (i >= 20000) {
+      lo2 = std::min(lo2, p);
+      hi2 = std::max(hi2, p);
+    }
+  }
+  std::printf("cubes %zu k_a %.2f relief %.2f crew %.0f kg at x %.2f m, engine trim %.1f deg%s: "
+              "%.2f kn, trim %.2f deg, pitch p2p %.3f deg (50-60 s %.3f), heave p2p %.4f m; "
+              "at 35 s friction area %.3f m^2, friction %.0f N\n",
+              c.hull.size(), c.forces.added_mass_coefficient, c.forces.transom_relief, crew_kg,
+              crew_x, trim, wagner ? ", Wagner friction area" : "", v / 10000.0, sum / 10000.0,
+              hi - lo, hi2 - lo2, zhi - zlo, fb.wetted_area_m2, fb.resistance_friction_N);
+  return 0;
+}
