@@ -74,9 +74,10 @@ mpc:
                                             #   manoeuvres' rates (docs/cueing.md, "False-cue rows")
     false_cue_horizon_s: 1.0   # ... at the block ends up to this far ahead
     false_cue_slack_weight: 30.0   # its slack's quadratic cost (normalised problem)
-    tilt_force_margin_m_s2: [0.10, 0.15]   # roll, pitch: the force the tilt renders through gravity
+    tilt_force_margin_m_s2: [0.15, 0.20]   # roll, pitch: the force the tilt renders through gravity
                                            #   (-g roll, g pitch) between rest and the boat's predicted
-                                           #   force, widened by this (soft; 0 = none; docs/cueing.md)
+                                           #   force, at most this beyond it, never against it (soft;
+                                           #   0 = none; docs/cueing.md)
     tilt_force_horizon_s: 1.0  # ... at the block ends up to this far ahead
     tilt_force_slack_weight: 30.0  # its slack's quadratic cost (normalised problem)
   solver:

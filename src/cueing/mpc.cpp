@@ -39,8 +39,9 @@ struct MpcCueing::Channel {
   Eigen::MatrixXd RefX, RefU;  // predicted boat perceived force / margin, per (block end, output)
   Eigen::VectorXd ref_fc;
   // Tilt-force band rows: the gravity part of the specific force that the roll / pitch angle
-  // renders (−g·φ, g·θ) stays between rest and the boat's predicted force, widened by a margin:
-  // value/m + s ≥ min(0, f_k)/m − 1 and value/m − s ≤ max(0, f_k)/m + 1, one slack per DoF.
+  // renders (−g·φ, g·θ) stays between rest and the boat's predicted force f_k, widened on the
+  // boat's side by min(m, |f_k|): never against the boat's force, at most m beyond it; in units
+  // of m, with one slack per DoF.
   struct BandRow {
     int row;       // first of the pair
     int force;     // output index of the boat's force on that axis (ub)
@@ -558,8 +559,10 @@ void MpcCueing::prepare_solves() noexcept {
       // Never tighter than the tilt can get to at the tilt rate (so the rows ask for the
       // fastest unwinding the canal threshold allows, not for a rotation the band forbids).
       const double v0 = c.x0n(b.state) * b.sg_m;
-      const double lo = std::min(std::min(0.0, f) - 1.0, v0 + b.reach);
-      const double hi = std::max(std::max(0.0, f) + 1.0, v0 - b.reach);
+      // The margin on the boat's side only, growing with the boat's force up to one margin:
+      // never against the boat's force (at zero force the band is the point 0), continuous.
+      const double lo = std::min(std::min(0.0, f) - std::min(1.0, std::max(0.0, -f)), v0 + b.reach);
+      const double hi = std::max(std::max(0.0, f) + std::min(1.0, std::max(0.0, f)), v0 - b.reach);
       const auto r = static_cast<Eigen::Index>(b.row);
       qp.l()(r) = lo - c.off(r);
       qp.u()(r + 1) = hi - c.off(r + 1);

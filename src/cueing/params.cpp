@@ -80,7 +80,7 @@ constexpr config::Param kRows[] = {
         .fallback(30.0),
     vector("mpc.limits.tilt_force_margin_m_s2", 2, "m/s^2", 0, 10,
            "roll, pitch: the force the tilt renders through gravity stays between rest and the boat's "
-           "predicted force, widened by this (soft); 0 = none")
+           "predicted force, at most this beyond it, never against it (soft); 0 = none")
         .fallback(0.0),
     number("mpc.limits.tilt_force_horizon_s", "s", 0.01, 6,
            "tilt_force_margin_m_s2 holds at the block ends up to this far ahead (at least the first)")

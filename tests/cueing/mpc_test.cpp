@@ -258,10 +258,17 @@ TEST(MpcCueing, BadConfigIsRefused) {
 }
 
 namespace {
-// The turn's surge false cue (the exit's canal after-effect rendered as nose-down pitch) with
-// and without the false-cue rows on f_x (docs/cueing.md, "False-cue rows").
-CueingConfig with_false_cue_rows() {
+// The shipped config without the tilt-force band (the MPC of before it).
+CueingConfig no_band() {
   auto c = shipped();
+  c.mpc.tilt_force_margin_m_s2 = {0.0, 0.0};
+  return c;
+}
+// The turn's surge false cue (the exit's canal after-effect rendered as nose-down pitch) with
+// and without the false-cue rows on f_x (docs/cueing.md, "False-cue rows"), without the band
+// (which removes that false cue as well).
+CueingConfig with_false_cue_rows() {
+  auto c = no_band();
   c.mpc.false_cue_force_m_s2 = {0.12, 0.0, 0.0};
   c.mpc.false_cue_horizon_s = 1.0;
   c.mpc.false_cue_slack_weight = 30.0;
@@ -274,9 +281,9 @@ CueingConfig with_false_cue_rows() {
 TEST(MpcCueing, FalseCueRowsRemoveTheTurnsSurgeFalseCue) {
   const auto judge = load_cueing_file("config/cueing/default.yaml");
   const auto man = make_manoeuvre("turn");
-  const auto off = evaluate(shipped(), judge, "turn", man.cues, nullptr, nullptr);
+  const auto off = evaluate(no_band(), judge, "turn", man.cues, nullptr, nullptr);
   const auto on = evaluate(with_false_cue_rows(), judge, "turn", man.cues, nullptr, nullptr);
-  EXPECT_GE(off.specific_force[0].false_cues, 1);  // the shipped MPC has it (0.97 m/s^2 against +0.14)
+  EXPECT_GE(off.specific_force[0].false_cues, 1);  // the MPC without the band has it (0.97 m/s^2 against +0.14)
   EXPECT_EQ(on.specific_force[0].false_cues, 0);
   EXPECT_EQ(on.fallback_steps, 0u);
   EXPECT_LT(on.specific_force[0].rms_error, off.specific_force[0].rms_error);
@@ -286,7 +293,7 @@ TEST(MpcCueing, FalseCueRowsRemoveTheTurnsSurgeFalseCue) {
 
 TEST(MpcCueing, FalseCueRowsAllocateNothingPerStep) {
   MpcCueing m(with_false_cue_rows());
-  EXPECT_GT(m.constraints(0), MpcCueing(shipped()).constraints(0));  // the rows exist
+  EXPECT_GT(m.constraints(0), MpcCueing(no_band()).constraints(0));  // the rows exist
   const auto man = make_manoeuvre("turn");
   test::AllocationCounter a;
   test::MallocCounter ma;
@@ -314,11 +321,7 @@ TEST(MpcCueing, TiltVelocityCostSlowsTheSurgeStepsTilt) {
               on.specific_force[0].rms_error);
 }
 
-CueingConfig without_tilt_force_band() {
-  auto c = shipped();
-  c.mpc.tilt_force_margin_m_s2 = {0.0, 0.0};
-  return c;
-}
+CueingConfig without_tilt_force_band() { return no_band(); }
 
 TEST(MpcCueing, ShippedTiltForceBandCutsTheTurnsForceErrorAndItsSwayFalseCues) {
   // The band keeps the force the roll/pitch angle renders through gravity between rest and the
@@ -333,19 +336,22 @@ TEST(MpcCueing, ShippedTiltForceBandCutsTheTurnsForceErrorAndItsSwayFalseCues) {
   EXPECT_LT(on.specific_force[0].rms_error, 0.5 * off.specific_force[0].rms_error);
   EXPECT_LT(on.specific_force[1].rms_error, 0.7 * off.specific_force[1].rms_error);
   EXPECT_LT(on.specific_force[1].false_cues, off.specific_force[1].false_cues);
+  EXPECT_EQ(on.specific_force[0].false_cues, 0);  // the exit's nose-down pitch (1 without the band)
+  EXPECT_GE(off.specific_force[0].false_cues, 1);
   EXPECT_EQ(on.angular_rate[0].false_cues, 0);  // the tilt does not unwind against the boat's roll
   EXPECT_EQ(on.fallback_steps, 0u);
   EXPECT_LE(on.peak_abs[3], shipped().mpc.position_max[3] * 1.02);
-  std::printf("turn f_x error %.3f -> %.3f, f_y error %.3f -> %.3f m/s^2, f_y false cues %d -> %d\n",
+  std::printf("turn f_x error %.3f -> %.3f, f_y error %.3f -> %.3f m/s^2, false cues f_x %d -> %d, f_y %d -> %d\n",
               off.specific_force[0].rms_error, on.specific_force[0].rms_error, off.specific_force[1].rms_error,
-              on.specific_force[1].rms_error, off.specific_force[1].false_cues, on.specific_force[1].false_cues);
+              on.specific_force[1].rms_error, off.specific_force[0].false_cues, on.specific_force[0].false_cues,
+              off.specific_force[1].false_cues, on.specific_force[1].false_cues);
 }
 
 TEST(MpcCueing, TiltForceBandKeepsAWaveRollRenderedOneToOne) {
   // In waves the boat's sway / surge force is mostly the gravity of its own roll / pitch: the
   // band's far side is that force, carried on with its last change, so the plan still renders
-  // the roll and pitch nearly one to one (measured: roll-rate error 0.161 -> 0.215 deg/s, pitch
-  // 0.356 -> 0.368; the washout's 0.436 / 0.680): the MPC's waves advantage survives the band.
+  // the roll and pitch nearly one to one (measured: roll-rate error 0.161 -> 0.186 deg/s, pitch
+  // 0.356 -> 0.365; the washout's 0.436 / 0.680): the MPC's waves advantage survives the band.
   // (Without the extrapolation the band lags the boat's tilt: 0.674 / 1.320 deg/s.)
   const auto judge = load_cueing_file("config/cueing/default.yaml");
   const auto man = make_manoeuvre("waves");
@@ -365,7 +371,8 @@ TEST(MpcCueing, TiltForceBandKeepsAWaveRollRenderedOneToOne) {
 TEST(MpcCueing, TiltForceBandHoldsAStaticBoatForceOnTheTilt) {
   // A boat heeled 3 deg to starboard, at rest (sway force -g sin 3 deg, no rates, 30 s): the
   // band's far side is that force, so the tilt renders it (roll starboard-down) but never more
-  // than it plus the margin (small-angle model: a little slack for the nonlinearity).
+  // than it plus the margin (small-angle model: a little slack for the nonlinearity), and never
+  // against it.
   const auto cfg = shipped();
   MpcCueing m(cfg);
   const double phi = deg_to_rad(3.0);

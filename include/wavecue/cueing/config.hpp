@@ -132,8 +132,8 @@ struct MpcConfig {
   double false_cue_horizon_s = 1.0;        // ... at the block ends up to this far ahead
   double false_cue_slack_weight = 30.0;    // quadratic cost of its slack (normalised problem)
   // Tilt-force band: the specific force the roll / pitch angle renders through gravity (−g·φ,
-  // g·θ) stays between rest and the boat's predicted force, widened by this margin (roll,
-  // pitch; soft; 0 = none): the tilt neither over-renders the boat's force nor opposes it.
+  // g·θ) stays between rest and the boat's predicted force, at most this margin beyond it and
+  // never against it (roll, pitch; soft; 0 = none): the tilt neither over-renders nor opposes.
   std::array<double, 2> tilt_force_margin_m_s2{0.0, 0.0};
   double tilt_force_horizon_s = 1.0;       // ... at the block ends up to this far ahead
   double tilt_force_slack_weight = 30.0;   // quadratic cost of its slack (normalised problem)
