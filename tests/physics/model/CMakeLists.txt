@@ -22,7 +22,7 @@ wavecue_test(physics_convergence_test SOURCES convergence_test.cpp DEPS wavecue:
 # Side force from drift (linear, opposing it; where it acts) and the Munk moment of the strips.
 wavecue_test(physics_drift_test SOURCES drift_test.cpp DEPS wavecue::physics)
 # The full-rudder turn with one coefficient changed, and its forces by kind (a diagnostic tool,
-# not a test: docs/physics.md "Why the turn loses 59 %").
+# not a test: docs/physics.md "Why the turn loses 57 %").
 add_executable(physics_turn_levers turn_levers.cpp)
 target_link_libraries(physics_turn_levers PRIVATE wavecue::physics wavecue_warnings)
 # Full throttle with the load, engine trim and planing coefficients changed: pitch and heave

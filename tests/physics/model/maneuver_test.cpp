@@ -205,7 +205,7 @@ TEST(Maneuvers, FullLockTurnAt25KnotsBanksInwardUnder30Degrees) {
   EXPECT_LT(r.max_roll_deg, 30.0);
   // Speed loss as a boat test reads it (mean speed over ground from 90 to 360 deg over the
   // approach speed, the throttle left at the approach's): 61.8 % (2026-12-24 01:22 UTC), not in
-  // a real RIB's 20-40 % (docs/physics.md "Why the turn loses 59 %"); the upper bound is the
+  // a real RIB's 20-40 % (docs/physics.md "Why the turn loses 57 %"); the upper bound is the
   // model's figure plus a margin against a regression, not the real band.
   EXPECT_GT(r.loss_pct, 20.0);
   EXPECT_LT(r.loss_pct, 66.0);
@@ -220,7 +220,7 @@ TEST(Maneuvers, FullLockTurnAt35KnotsBanksInwardAndNeverHeelsOutward) {
 
 // Entered at 25 kn with the helm at 20 deg (of the 35 deg lock) the turn loses a real RIB's
 // 20-40 % of its speed (28.2 %, 2026-12-24 01:22 UTC; 15 deg: 20.0 %, 25 deg: 37.2 %, 30 deg:
-// 53.9 %, the lock: 61.8 %; docs/physics.md "Why the turn loses 59 %"): the model reaches the
+// 53.9 %, the lock: 61.8 %; docs/physics.md "Why the turn loses 57 %"): the model reaches the
 // band below full lock, not at it. Banks inward, never outward.
 TEST(Maneuvers, TurnAt25KnotsWithTheHelmAt20DegreesLosesTwentyToFortyPercent) {
   const LockTurn r = full_lock_turn(25.0, deg_to_rad(20.0));

@@ -1,5 +1,5 @@
 // physics_turn_levers: the full-rudder turn of the shipped boat with one coefficient changed,
-// and the forces of the turn by kind (docs/physics.md "Why the turn loses 59 %"). A diagnostic
+// and the forces of the turn by kind (docs/physics.md "Why the turn loses 57 %"). A diagnostic
 // tool, not a test: it asserts nothing and is not run by ctest.
 //
 //   physics_turn_levers [--entry-kn V] [--lower-unit-area M2] [--cn-max C] [--lock-deg D]
