@@ -344,8 +344,8 @@ void add_cueing_commands(CLI::App& app) {
     static std::string cfg_path = kDefaultCueingConfig, platform_file = "config/platform/electric500.yaml",
                        safety_file = "config/safety/default.yaml";
     static std::vector<std::string> names;
-    static double step_s = 0.1;
-    static bool table = false;
+    static double step_s = 0.1, false_cue_fraction = 1.0, tilt_rate_deg_s = 0.0;
+    static bool table = false, no_false_cues = false;
     cmd->add_option("--config", cfg_path, "cueing YAML: vestibular model, and the classical washout it is compared with")
         ->capture_default_str();
     cmd->add_option("--manoeuvre", names, "surge_step, acceleration, braking, turn, waves (default: these)");
@@ -353,6 +353,18 @@ void add_cueing_commands(CLI::App& app) {
     cmd->add_option("--platform", platform_file, "platform YAML")->capture_default_str();
     cmd->add_option("--safety", safety_file, "safety YAML: the limits")->capture_default_str();
     cmd->add_flag("--table", table, "print a markdown table instead of JSON");
+    cmd->add_flag("--no-false-cues", no_false_cues,
+                  "add the evaluation's false-cue condition on the three perceived forces as constraints "
+                  "(at the plan's samples: where the boat's force is > 0 the platform's is >= -threshold, "
+                  "where it is < 0 it is <= +threshold)");
+    cmd->add_option("--false-cue-fraction", false_cue_fraction,
+                    "with --no-false-cues: the thresholds used in the rows, as a fraction of the evaluation's (0, 1]")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-3, 1.0));
+    cmd->add_option("--tilt-rate-deg-s", tilt_rate_deg_s,
+                    "cap the roll and pitch velocity at this rate (deg/s; 0 = the safety YAML's limits)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 90.0));
     cmd->callback([] {
       const auto judge = cueing::load_cueing_file(cfg_path);
       const auto plat = kinematics::load_platform_config(platform_file);
@@ -363,14 +375,19 @@ void add_cueing_commands(CLI::App& app) {
         lim.velocity[d] = scfg.axis[d].v_max;
         lim.acceleration[d] = scfg.axis[d].a_max;
       }
+      if (tilt_rate_deg_s > 0)
+        for (std::size_t d = 3; d < 5; ++d) lim.velocity[d] = std::min(lim.velocity[d], deg_to_rad(tilt_rate_deg_s));
       cueing::BoundSettings st;
       st.step_s = step_s;
+      st.no_false_cues = no_false_cues;
+      st.false_cue_fraction = false_cue_fraction;
       const auto list = names.empty() ? std::vector<std::string>{"surge_step", "acceleration", "braking", "turn", "waves"}
                                       : names;
       nlohmann::json all = nlohmann::json::array();
       std::string md =
           "| manoeuvre | classical f / ω | f alone ≥ | ω alone ≥ | both ≥ × classical | best plan: f / ω (× classical) | "
-          "same plan at 1 ms | QP steps |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+          "same plan at 1 ms | f false cues x/y/z: samples / 1 ms episodes | QP steps |\n"
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
       for (const auto& n : list) {
         const auto m = cueing::make_manoeuvre(n, judge.washout.sample_period_s);
         const auto b = cueing::offline_bound(judge, n, m.cues, lim, st);
@@ -394,6 +411,7 @@ void add_cueing_commands(CLI::App& app) {
                          {"cost", p.cost},
                          {"converged", p.converged},
                          {"steps", p.steps},
+                         {"f_false_cue_samples", p.f_false_samples},
                          {"replay_f_total_m_s2", rf},
                          {"replay_w_total_deg_s", rw},
                          {"replay", eval_json(p.replay)}});
@@ -419,17 +437,23 @@ void add_cueing_commands(CLI::App& app) {
           };
           char buf[512];
           std::snprintf(buf, sizeof buf,
-                        "| %s | %.3f / %.3f | %.3f (%.2f) | %.3f (%.2f) | %.2f | %.3f / %.3f (%.2f / %.2f) | %.3f / %.3f | %d%s |\n",
+                        "| %s | %.3f / %.3f | %.3f (%.2f) | %.3f (%.2f) | %.2f | %.3f / %.3f (%.2f / %.2f) | %.3f / %.3f | "
+                        "%d/%d/%d / %d/%d/%d | %d%s |\n",
                         n.c_str(), b.classical_f, rad_to_deg(b.classical_w), b.f_min, b.f_min / b.classical_f,
                         rad_to_deg(b.w_min), b.w_min / b.classical_w, b.common_lb, best->f_total,
                         rad_to_deg(best->w_total), best->f_total / b.classical_f, best->w_total / b.classical_w,
-                        tot(best->replay.specific_force), tot(best->replay.angular_rate) * rad_to_deg(1.0), steps,
+                        tot(best->replay.specific_force), tot(best->replay.angular_rate) * rad_to_deg(1.0),
+                        best->f_false_samples[0], best->f_false_samples[1], best->f_false_samples[2],
+                        best->replay.specific_force[0].false_cues, best->replay.specific_force[1].false_cues,
+                        best->replay.specific_force[2].false_cues, steps,
                         conv ? "" : " (NOT all converged)");
           md += buf;
         }
       }
       if (table) std::cout << md;
-      else std::cout << nlohmann::json{{"config", cfg_path}, {"safety", safety_file}, {"step_s", step_s}, {"manoeuvres", all}}.dump(1) << '\n';
+      else std::cout << nlohmann::json{{"config", cfg_path}, {"safety", safety_file}, {"step_s", step_s},
+                                         {"no_false_cues", no_false_cues}, {"false_cue_fraction", false_cue_fraction},
+                                         {"tilt_rate_deg_s", tilt_rate_deg_s}, {"manoeuvres", all}}.dump(1) << '\n';
     });
   }
 }

@@ -16,6 +16,7 @@ namespace {
 
 struct ChannelResult {
   std::vector<double> ms;               // per output: mean square error at the samples
+  std::vector<int> false_samples;       // per output: samples that are false cues (force only)
   std::vector<std::vector<double>> acc;  // per local DoF: a(t_k), k = 0..N (a(0) = 0)
   bool converged = false;
   int steps = 0;
@@ -29,10 +30,16 @@ struct ChannelProblem {
   Eigen::MatrixXd S;   // (3·nd·N) × n: p, v, a at the samples, in units of their limits
   Eigen::VectorXd r;   // N·ny: the boat's perceived outputs at the samples
   std::vector<double> amax;
+  // False-cue rows (BoundSettings::no_false_cues): one per sample and otolith output where the
+  // boat's perceived force is nonzero, Y row / thr, with l = −1 (b > 0) or u = +1 (b < 0).
+  Eigen::MatrixXd F;
+  Eigen::VectorXd Fl, Fu;
+  std::vector<double> thr;  // per output: the false-cue threshold (0 for canal outputs)
 };
 
 ChannelProblem build_problem(int c, const VestibularConfig& vest, double Tb, int N, const BoundLimits& L,
-                             const std::vector<std::array<double, 6>>& boat) {
+                             const std::vector<std::array<double, 6>>& boat, const std::array<double, 3>& f_thr,
+                             const BoundSettings& st) {
   ChannelProblem p;
   p.m = build_channel(c, vest, Tb);
   const auto& m = p.m;
@@ -84,6 +91,28 @@ ChannelProblem build_problem(int c, const VestibularConfig& vest, double Tb, int
   for (int k = 1; k <= N; ++k)
     for (int o = 0; o < ny; ++o)
       p.r((k - 1) * ny + o) = boat[static_cast<std::size_t>(k)][static_cast<std::size_t>(m.outputs[static_cast<std::size_t>(o)].boat_input)];
+  p.thr.assign(static_cast<std::size_t>(ny), 0.0);
+  for (int o = 0; o < ny; ++o) {
+    const auto& out = m.outputs[static_cast<std::size_t>(o)];
+    if (out.otolith) p.thr[static_cast<std::size_t>(o)] = f_thr[static_cast<std::size_t>(out.axis)];
+  }
+  if (st.no_false_cues) {
+    std::vector<int> rows;
+    for (int k = 0; k < N; ++k)
+      for (int o = 0; o < ny; ++o)
+        if (p.thr[static_cast<std::size_t>(o)] > 0 && p.r(k * ny + o) != 0.0) rows.push_back(k * ny + o);
+    const auto nr = static_cast<Eigen::Index>(rows.size());
+    p.F.resize(nr, p.n);
+    p.Fl.resize(nr);
+    p.Fu.resize(nr);
+    for (Eigen::Index i = 0; i < nr; ++i) {
+      const int row = rows[static_cast<std::size_t>(i)];
+      const double t = st.false_cue_fraction * p.thr[static_cast<std::size_t>(row % ny)];
+      p.F.row(i) = p.Y.row(row) / t;
+      p.Fl(i) = p.r(row) > 0 ? -1.0 : -1e30;
+      p.Fu(i) = p.r(row) > 0 ? 1e30 : 1.0;
+    }
+  }
   return p;
 }
 
@@ -98,10 +127,18 @@ ChannelResult solve(const ChannelProblem& p, const std::vector<double>& w, const
   H *= s;
   q *= s;
   H.diagonal().array() += st.regularisation;
-  ActiveSetQp qp(H, p.S);
+  const Eigen::Index ns = p.S.rows(), nf = p.F.rows();
+  Eigen::MatrixXd A(ns + nf, n);
+  A.topRows(ns) = p.S;
+  if (nf > 0) A.bottomRows(nf) = p.F;
+  ActiveSetQp qp(H, A);
   qp.q() = q;
-  qp.l().setConstant(-1.0);
-  qp.u().setConstant(1.0);
+  qp.l().head(ns).setConstant(-1.0);
+  qp.u().head(ns).setConstant(1.0);
+  if (nf > 0) {
+    qp.l().tail(nf) = p.Fl;
+    qp.u().tail(nf) = p.Fu;
+  }
   qp.begin();
   ChannelResult res;
   while (!qp.converged() && !qp.infeasible() && qp.iterations() < st.max_steps) qp.iterate(1000);
@@ -111,6 +148,13 @@ ChannelResult solve(const ChannelProblem& p, const std::vector<double>& w, const
   res.ms.assign(static_cast<std::size_t>(ny), 0.0);
   for (int k = 0; k < N; ++k)
     for (int o = 0; o < ny; ++o) res.ms[static_cast<std::size_t>(o)] += e(k * ny + o) * e(k * ny + o) / N;
+  // (A row held at the threshold by the condition is not counted for its round-off.)
+  res.false_samples.assign(static_cast<std::size_t>(ny), 0);
+  for (int k = 0; k < N; ++k)
+    for (int o = 0; o < ny; ++o) {
+      const double b = p.r(k * ny + o), pf = e(k * ny + o) + b, t = p.thr[static_cast<std::size_t>(o)];
+      if (t > 0 && std::fabs(pf) > t * (1.0 + 1e-9) && pf * b < 0.0) ++res.false_samples[static_cast<std::size_t>(o)];
+    }
   res.acc.assign(static_cast<std::size_t>(p.nd), std::vector<double>(static_cast<std::size_t>(N + 1), 0.0));
   for (int k = 1; k <= N; ++k)
     for (int i = 0; i < p.nd; ++i)
@@ -158,7 +202,8 @@ ManoeuvreBound offline_bound(const CueingConfig& judge, const std::string& name,
   const double Wc2 = std::max(out.classical_w * out.classical_w, 1e-8);
   std::array<ChannelProblem, kChannelCount> prob;
   for (int c = 0; c < kChannelCount; ++c)
-    prob[static_cast<std::size_t>(c)] = build_problem(c, judge.vestibular, st.step_s, N, limits, boat);
+    prob[static_cast<std::size_t>(c)] =
+        build_problem(c, judge.vestibular, st.step_s, N, limits, boat, judge.evaluation.specific_force_threshold_m_s2, st);
   // Single-output channels do not depend on μ: solved once.
   std::array<ChannelResult, kChannelCount> fixed;
   for (int c = 2; c < kChannelCount; ++c) fixed[static_cast<std::size_t>(c)] = solve(prob[static_cast<std::size_t>(c)], {1.0}, st);
@@ -182,6 +227,7 @@ ManoeuvreBound offline_bound(const CueingConfig& judge, const std::string& name,
       for (std::size_t o = 0; o < outs.size(); ++o) {
         const double v = std::sqrt(res[cs].ms[o]);
         (outs[o].otolith ? bp.f_axis : bp.w_axis)[static_cast<std::size_t>(outs[o].axis)] = v;
+        if (outs[o].otolith) bp.f_false_samples[static_cast<std::size_t>(outs[o].axis)] = res[cs].false_samples[o];
       }
     }
     double f2 = 0, w2 = 0;

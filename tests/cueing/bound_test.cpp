@@ -88,3 +88,37 @@ TEST(OfflineBound, LinearModelAgreesWithTheReplayThroughTheEvaluation) {
     EXPECT_LE(p.replay.peak_abs[4], 0.436 * 1.01);
   }
 }
+
+TEST(OfflineBound, FalseCueConditionRemovesTheUnconstrainedPlansFalseCuesAtACost) {
+  // The turn planned for its perceived rate alone (μ = 1000): the unconstrained optimum tilts
+  // and slides against the boat's sway and surge forces (false cues at the plan's samples,
+  // and in its 1 ms replay). With the false-cue condition the plan has none at the samples,
+  // and its cost (the same objective on a smaller feasible set) is not lower.
+  const auto cfg = shipped();
+  const auto cues = make_manoeuvre("turn").cues;
+  BoundSettings st;
+  st.mu = {1e3};
+  const auto free = offline_bound(cfg, "turn", cues, table1(1.0), st);
+  st.no_false_cues = true;
+  const auto cond = offline_bound(cfg, "turn", cues, table1(1.0), st);
+  ASSERT_EQ(free.points.size(), 1u);
+  ASSERT_EQ(cond.points.size(), 1u);
+  const auto& f = free.points[0];
+  const auto& c = cond.points[0];
+  EXPECT_TRUE(f.converged);
+  EXPECT_TRUE(c.converged);
+  EXPECT_GT(f.f_false_samples[0] + f.f_false_samples[1] + f.f_false_samples[2], 0);
+  EXPECT_GT(f.replay.specific_force[1].false_cues, 0);
+  for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(c.f_false_samples[a], 0) << "axis " << a;
+  EXPECT_GE(c.cost, f.cost * (1 - 1e-9));
+  // The condition binds here: it changes the plan (force error lower, rate error higher).
+  EXPECT_GT(c.cost, f.cost * (1 + 1e-6));
+  EXPECT_GE(c.w_total, f.w_total * (1 - 1e-9));
+  // Where the unconstrained optimum has no false cue, the condition changes nothing.
+  st.mu = {1.0};
+  const auto cond1 = offline_bound(cfg, "turn", cues, table1(1.0), st);
+  st.no_false_cues = false;
+  const auto free1 = offline_bound(cfg, "turn", cues, table1(1.0), st);
+  ASSERT_EQ(free1.points[0].f_false_samples[1], 0);
+  EXPECT_NEAR(cond1.points[0].cost, free1.points[0].cost, 1e-9 * free1.points[0].cost);
+}

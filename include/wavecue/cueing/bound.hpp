@@ -44,6 +44,14 @@ struct BoundSettings {
   std::vector<double> mu{1e-3, 0.1, 0.3, 1.0, 3.0, 10.0, 1e3};
   double regularisation = 1e-9;  // × mean Hessian diagonal on the accelerations (P > 0)
   int max_steps = 400000;        // active-set steps per QP
+  // Optional false-cue condition (`cue-bound --no-false-cues`). The evaluation counts a false
+  // cue where the platform's perceived force p and the boat's b satisfy |p| > thr and p·b < 0.
+  // The boat's b is known in advance, so at the plan's samples this is linear and exact:
+  // b > 0 ⇒ p ≥ −thr, b < 0 ⇒ p ≤ +thr (nothing where b = 0), thr the evaluation's
+  // specific_force_threshold_m_s2 per axis, times `false_cue_fraction` (≤ 1 tightens it, a
+  // margin for the 1 ms between the samples, which the rows do not see).
+  bool no_false_cues = false;
+  double false_cue_fraction = 1.0;
 };
 
 /// One weight μ: the channels' optima put together.
@@ -58,6 +66,9 @@ struct BoundPoint {
   // The same plan replayed at 1 ms through the evaluation (evaluate_poses: the real rotation
   // and Euler-rate kinematics, the evaluation's discretised vestibular model, no safety layer).
   ManoeuvreEvaluation replay;
+  // False cues of the plan at the samples (linear model, the evaluation's definition), per
+  // force axis: samples with |p| > thr and p·b < 0 (0 when the condition is on and solved).
+  std::array<int, 3> f_false_samples{};
 };
 
 struct ManoeuvreBound {
