@@ -13,8 +13,10 @@
 // t = 0 and free at the end, and F_c, W_c the classical washout's whole-manoeuvre errors (only
 // to make the two terms comparable). Leaving out every other constraint of the real chain
 // (the MPC's tilt-rate limit, jerk, the legs' combined stroke, the safety layer's braking
-// look-ahead) only lowers the optimum, so it stays a bound for them. Solved exactly by the
-// dual active-set method (qp_active_set.hpp).
+// look-ahead) only lowers the optimum, so it stays a bound for them (the tilt-rate limit can be
+// put in through BoundLimits::velocity). Optionally (BoundSettings::no_false_cues) the plan must
+// also have no false cue on the perceived forces at its samples. Solved exactly by the dual
+// active-set method (qp_active_set.hpp).
 //
 // Reading it: the channels are independent, so for a weight μ the minimum of the whole
 // manoeuvre is the sum of the channels' minima, J(μ). A cue with errors (F, W) satisfies
