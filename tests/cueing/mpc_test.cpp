@@ -291,9 +291,9 @@ TEST(MpcCueing, FalseCueRowsRemoveTheTurnsSurgeFalseCue) {
               on.specific_force[0].rms_error, off.specific_force[0].false_cues, on.specific_force[0].false_cues);
 }
 
-TEST(MpcCueing, FalseCueRowsAllocateNothingPerStep) {
-  MpcCueing m(with_false_cue_rows());
-  EXPECT_GT(m.constraints(0), MpcCueing(no_band()).constraints(0));  // the rows exist
+// Six seconds of the turn through m (soft rows active): no allocation (operator new or malloc)
+// in any step, and the solver ran.
+static void expect_turn_steps_allocate_nothing(MpcCueing& m) {
   const auto man = make_manoeuvre("turn");
   test::AllocationCounter a;
   test::MallocCounter ma;
@@ -301,6 +301,12 @@ TEST(MpcCueing, FalseCueRowsAllocateNothingPerStep) {
   EXPECT_EQ(a.allocations(), 0u);
   EXPECT_EQ(ma.allocations(), 0u);
   EXPECT_GT(m.counters().solves, 1000u);
+}
+
+TEST(MpcCueing, FalseCueRowsAllocateNothingPerStep) {
+  MpcCueing m(with_false_cue_rows());
+  EXPECT_GT(m.constraints(0), MpcCueing(no_band()).constraints(0));  // the rows exist
+  expect_turn_steps_allocate_nothing(m);
 }
 
 TEST(MpcCueing, TiltVelocityCostSlowsTheSurgeStepsTilt) {
@@ -397,11 +403,5 @@ TEST(MpcCueing, TiltForceBandHoldsAStaticBoatForceOnTheTilt) {
 TEST(MpcCueing, TiltForceBandAllocatesNothingPerStep) {
   MpcCueing m(shipped());
   EXPECT_GT(m.constraints(0), MpcCueing(without_tilt_force_band()).constraints(0));  // the rows exist
-  const auto man = make_manoeuvre("turn");
-  test::AllocationCounter a;
-  test::MallocCounter ma;
-  for (std::size_t k = 0; k < 6000; ++k) m.step(man.cues[k]);
-  EXPECT_EQ(a.allocations(), 0u);
-  EXPECT_EQ(ma.allocations(), 0u);
-  EXPECT_GT(m.counters().solves, 1000u);
+  expect_turn_steps_allocate_nothing(m);
 }

@@ -116,21 +116,13 @@ Kick kicked_pitch(const BoatConfig& c) {
 // The shipped boat with the crew (mass, x) and the engine trim changed, and optionally the
 // added-mass coefficient k_a (< 0: as shipped).
 BoatConfig loaded(double crew_kg, double crew_x_m, double trim_deg, double k_a = -1.0) {
-  std::ifstream f(testing::brio_path());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  std::string y = ss.str();
-  auto rep = [&](const std::string& a, const std::string& b) {
+  std::string y = testing::loaded_brio_yaml(crew_kg, crew_x_m, trim_deg);
+  if (k_a > 0.0) {
+    const std::string a = "    added_mass_coefficient: 0.75 ";
     const auto p = y.find(a);
     if (p == std::string::npos) throw std::runtime_error("not in the shipped boat: " + a);
-    y.replace(p, a.size(), b);
-  };
-  char crew[160];
-  std::snprintf(crew, sizeof crew, "{name: crew, mass_kg: %.1f, position_m: [%.3f, 0.0, -0.7]}",
-                crew_kg, crew_x_m);
-  rep("{name: crew, mass_kg: 160, position_m: [3.0, 0.0, -0.7]}", crew);
-  rep("thrust_trim_deg: 4 ", "thrust_trim_deg: " + std::to_string(trim_deg) + " ");
-  if (k_a > 0.0) rep("    added_mass_coefficient: 0.75 ", "    added_mass_coefficient: " + std::to_string(k_a) + " ");
+    y.replace(p, a.size(), "    added_mass_coefficient: " + std::to_string(k_a) + " ");
+  }
   return load_boat_string(y, testing::brio_path());
 }
 

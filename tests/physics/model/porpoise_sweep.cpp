@@ -52,20 +52,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::ifstream f(testing::brio_path());
-  std::stringstream ss;
-  ss << f.rdbuf();
-  std::string y = ss.str();
-  auto rep = [&](const std::string& a, const std::string& b) {
-    const auto p = y.find(a);
-    if (p == std::string::npos) throw std::runtime_error("not in the shipped boat: " + a);
-    y.replace(p, a.size(), b);
-  };
-  char crew[160];
-  std::snprintf(crew, sizeof crew, "{name: crew, mass_kg: %.1f, position_m: [%.3f, 0.0, -0.7]}",
-                crew_kg, crew_x);
-  rep("{name: crew, mass_kg: 160, position_m: [3.0, 0.0, -0.7]}", crew);
-  rep("thrust_trim_deg: 4 ", "thrust_trim_deg: " + std::to_string(trim) + " ");
+  const std::string y = testing::loaded_brio_yaml(crew_kg, crew_x, trim);
   BoatConfig c = load_boat_string(y, testing::brio_path(), cubes);
   if (ka > 0.0) c.forces.added_mass_coefficient = ka;
   if (relief >= 0.0) c.forces.transom_relief = relief;
