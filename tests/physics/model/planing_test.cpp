@@ -25,47 +25,9 @@ const BoatConfig& brio_config() {
   return c;
 }
 
-// Pitch at full throttle in calm water, 30 s after the throttle opens, over the next 10 s:
-// mean and peak-to-peak (a porpoising boat oscillates in pitch and heave at ~0.5-2 Hz).
-// p2p_late_deg: the same peak-to-peak 20 s later (50-60 s): a decaying transient has died out
-// there, a porpoising boat still oscillates.
-struct Pitch {
-  double kn = 0, mean_deg = 0, p2p_deg = 0, heave_p2p_m = 0, p2p_late_deg = 0;
-};
-Pitch full_throttle_pitch(const BoatConfig& c, bool late = false) {
-  FlatSea sea;
-  BoatModel b(c, sea);
-  Pitch r;
-  if (!testing::run(b, {}, 5000) || !testing::run(b, {1.0, 0.0}, 30000)) return r;
-  Pitch done = r;
-  double lo = 1e9, hi = -1e9, zlo = 1e9, zhi = -1e9, sum = 0, v = 0;
-  for (int i = 0; i < 10000; ++i) {
-    if (!b.step({1.0, 0.0}, kNsPerMs).ok()) return r;
-    const double p = rad_to_deg(b.state().pitch_rad()), z = b.state().p_WB.z();
-    lo = std::min(lo, p);
-    hi = std::max(hi, p);
-    zlo = std::min(zlo, z);
-    zhi = std::max(zhi, z);
-    sum += p;
-    v += b.state().speed_m_s() / kKnot_m_s;
-  }
-  r.kn = v / 10000.0;
-  r.mean_deg = sum / 10000.0;
-  r.p2p_deg = hi - lo;
-  r.heave_p2p_m = zhi - zlo;
-  if (!late) return r;
-  if (!testing::run(b, {1.0, 0.0}, 10000)) return done;
-  lo = 1e9;
-  hi = -1e9;
-  for (int i = 0; i < 10000; ++i) {
-    if (!b.step({1.0, 0.0}, kNsPerMs).ok()) return done;
-    const double p = rad_to_deg(b.state().pitch_rad());
-    lo = std::min(lo, p);
-    hi = std::max(hi, p);
-  }
-  r.p2p_late_deg = hi - lo;
-  return r;
-}
+// The porpoising measurement (test_support.hpp): pitch and heave at full throttle in calm water.
+using Pitch = testing::FullThrottlePitch;
+using testing::full_throttle_pitch;
 
 // At the default load the boat runs steady at full throttle in calm water: no porpoising.
 // (Trimmed out to 16 deg with the crew at the transom it runs steady too, measured 2026-12-23:

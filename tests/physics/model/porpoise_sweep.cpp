@@ -12,7 +12,7 @@
 // the Wagner-wetted half-beam instead of the geometric one. The boat floats 5 s, then runs at
 // full throttle: printed are the mean speed and pitch over 30-40 s, the pitch and heave
 // peak-to-peak there, and the pitch peak-to-peak over 50-60 s (a decaying transient has died
-// out there, a porpoising boat still oscillates); and the friction area and force at 40 s.
+// out there, a porpoising boat still oscillates); and the friction area and force at 35 s (when the 30-40 s window starts).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -57,37 +57,16 @@ int main(int argc, char** argv) {
   if (ka > 0.0) c.forces.added_mass_coefficient = ka;
   if (relief >= 0.0) c.forces.transom_relief = relief;
   c.forces.friction_on_wagner_beam = wagner;
-  FlatSea sea;
-  BoatModel b(c, sea);
-  if (!testing::run(b, {}, 5000) || !testing::run(b, {1.0, 0.0}, 30000)) {
+  const testing::FullThrottlePitch r = testing::full_throttle_pitch(c, true);
+  if (!r.ok) {
     std::printf("refused step\n");
     return 1;
-  }
-  const ForceBreakdown fb = b.state().forces;
-  double lo = 1e9, hi = -1e9, zlo = 1e9, zhi = -1e9, sum = 0, v = 0, lo2 = 1e9, hi2 = -1e9;
-  for (int i = 0; i < 30000; ++i) {
-    if (!b.step({1.0, 0.0}, kNsPerMs).ok()) {
-      std::printf("refused step\n");
-      return 1;
-    }
-    const double p = rad_to_deg(b.state().pitch_rad()), z = b.state().p_WB.z();
-    if (i < 10000) {
-      lo = std::min(lo, p);
-      hi = std::max(hi, p);
-      zlo = std::min(zlo, z);
-      zhi = std::max(zhi, z);
-      sum += p;
-      v += b.state().speed_m_s() / kKnot_m_s;
-    } else if (i >= 20000) {
-      lo2 = std::min(lo2, p);
-      hi2 = std::max(hi2, p);
-    }
   }
   std::printf("cubes %zu k_a %.2f relief %.2f crew %.0f kg at x %.2f m, engine trim %.1f deg%s: "
               "%.2f kn, trim %.2f deg, pitch p2p %.3f deg (50-60 s %.3f), heave p2p %.4f m; "
               "at 35 s friction area %.3f m^2, friction %.0f N\n",
               c.hull.size(), c.forces.added_mass_coefficient, c.forces.transom_relief, crew_kg,
-              crew_x, trim, wagner ? ", Wagner friction area" : "", v / 10000.0, sum / 10000.0,
-              hi - lo, hi2 - lo2, zhi - zlo, fb.wetted_area_m2, fb.resistance_friction_N);
+              crew_x, trim, wagner ? ", Wagner friction area" : "", r.kn, r.mean_deg, r.p2p_deg,
+              r.p2p_late_deg, r.heave_p2p_m, r.forces.wetted_area_m2, r.forces.resistance_friction_N);
   return 0;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for the boat-model tests: the shipped config, boxes of cubes, quick runs.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -63,6 +64,54 @@ inline bool run(BoatModel& b, const Helm& h, int n) {
   for (int i = 0; i < n; ++i)
     if (!b.step(h, kNsPerMs).ok()) return false;
   return true;
+}
+
+/// Pitch and heave at full throttle in calm water (the porpoising measurement): the boat floats
+/// 5 s, runs 30 s at full throttle, then over the next 10 s (30-40 s after the throttle opens)
+/// gives the mean speed and pitch and the pitch and heave peak-to-peak; with `late`, also the
+/// pitch peak-to-peak 20 s later (50-60 s: a decaying transient has died out there, a porpoising
+/// boat still oscillates). `forces` is the breakdown when the window starts. All zero and
+/// ok false if a step is refused.
+struct FullThrottlePitch {
+  bool ok = false;
+  double kn = 0, mean_deg = 0, p2p_deg = 0, heave_p2p_m = 0, p2p_late_deg = 0;
+  ForceBreakdown forces{};
+};
+inline FullThrottlePitch full_throttle_pitch(const BoatConfig& c, bool late = false) {
+  FlatSea sea;
+  BoatModel b(c, sea);
+  const FullThrottlePitch failed;
+  if (!run(b, {}, 5000) || !run(b, {1.0, 0.0}, 30000)) return failed;
+  FullThrottlePitch r;
+  r.forces = b.state().forces;
+  double lo = 1e9, hi = -1e9, zlo = 1e9, zhi = -1e9, sum = 0, v = 0;
+  for (int i = 0; i < 10000; ++i) {
+    if (!b.step({1.0, 0.0}, kNsPerMs).ok()) return failed;
+    const double p = rad_to_deg(b.state().pitch_rad()), z = b.state().p_WB.z();
+    lo = std::min(lo, p);
+    hi = std::max(hi, p);
+    zlo = std::min(zlo, z);
+    zhi = std::max(zhi, z);
+    sum += p;
+    v += b.state().speed_m_s() / kKnot_m_s;
+  }
+  r.kn = v / 10000.0;
+  r.mean_deg = sum / 10000.0;
+  r.p2p_deg = hi - lo;
+  r.heave_p2p_m = zhi - zlo;
+  r.ok = true;
+  if (!late) return r;
+  if (!run(b, {1.0, 0.0}, 10000)) return failed;
+  lo = 1e9;
+  hi = -1e9;
+  for (int i = 0; i < 10000; ++i) {
+    if (!b.step({1.0, 0.0}, kNsPerMs).ok()) return failed;
+    const double p = rad_to_deg(b.state().pitch_rad());
+    lo = std::min(lo, p);
+    hi = std::max(hi, p);
+  }
+  r.p2p_late_deg = hi - lo;
+  return r;
 }
 
 /// Nothing dissipates and no hydrodynamic pressure but buoyancy: no face drag, no friction, no
